@@ -1,0 +1,33 @@
+# conda env create -f environment.yml && conda activate jumplab
+# Same packages and version specifiers as pyproject.toml (runtime + test + bench);
+# tests/test_environment_files.py checks that they stay in sync.
+name: jumplab
+channels:
+  - conda-forge
+dependencies:
+  - python>=3.10
+  - pip
+  # runtime
+  - numpy>=1.24
+  - pandas>=2.0
+  - matplotlib>=3.7
+  - ipywidgets>=8.1.1
+  - jupyterlab_widgets>=3.0.9
+  - pythreejs==2.4.2
+  - jupyterlab>=4,<5
+  - ipykernel
+  # test
+  - pytest>=8
+  - hypothesis>=6.100
+  - nbval>=0.11
+  - pyyaml
+  - packaging
+  - ruff
+  - pip:
+      # from PyPI: the playwright driver and ikpy, plus the conditional tomli
+      - playwright>=1.40
+      - tomli; python_version < "3.11"
+      # bench-only
+      - ikpy>=3.3
+      # the project itself, editable, without re-resolving the packages above
+      - -e .

@@ -1,0 +1,60 @@
+"""jumplab: a controller that makes a character jump to a target, rebuilt for teaching.
+
+A Python rebuild of I. C. Ooi, *Controller for Jumping Animations to Achieve
+Target Positions*, MS thesis, Rensselaer Polytechnic Institute, 2015. One small
+module per stage of the thesis:
+
+========================  =============  ==========================================
+module                    thesis         holds
+========================  =============  ==========================================
+:mod:`.kinematics`        3.5.1          take-off velocity, windup acceleration
+:mod:`.muscles`           3.2.2, 5       springs: displacement, force, energy
+:mod:`.skeleton`          3.2, 3.2.2     joint tree, limits, forward kinematics
+:mod:`.character`         3.2, 5         the thesis character, Table 5.1
+:mod:`.balance`           3.3            centre of mass, support polygon
+:mod:`.ik`                3.4            CCD (batched), analytic two-bone leg
+:mod:`.control`           3.2.1          PD / PID
+:mod:`.tables`            3.1, 3.2       the thesis's tables as DataFrames
+========================  =============  ==========================================
+
+Conventions: SI units (m, s, kg, N, J, rad); y up; the character faces +z;
+gravity defaults to the thesis's (0, -10, 0) m/s^2.
+"""
+
+from . import balance, character, control, ik, kinematics, muscles, skeleton, tables
+from .character import TABLE_5_1, Character, thesis_character
+from .control import PID, pid_series
+from .environment import check_environment
+from .errors import JumpError
+from .kinematics import GRAVITY, ballistic, kinetic_energy, takeoff_velocity, windup_acceleration
+from .muscles import Muscle
+from .skeleton import Joint, JointLimits, Skeleton
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "GRAVITY",
+    "PID",
+    "TABLE_5_1",
+    "Character",
+    "Joint",
+    "JointLimits",
+    "JumpError",
+    "Muscle",
+    "Skeleton",
+    "balance",
+    "ballistic",
+    "character",
+    "check_environment",
+    "control",
+    "ik",
+    "kinematics",
+    "kinetic_energy",
+    "muscles",
+    "pid_series",
+    "skeleton",
+    "tables",
+    "takeoff_velocity",
+    "thesis_character",
+    "windup_acceleration",
+]
