@@ -4,6 +4,8 @@ VENV   := .venv
 VPY    := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 EXTRAS := test,bench
+# JupyterLab refuses to run as root without --allow-root (containers, CI machines).
+LAB_FLAGS ?= $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 
 .DEFAULT_GOAL := lab
 .PHONY: lab test lint format bench clean venv
@@ -25,7 +27,7 @@ $(STAMP): pyproject.toml | $(VPY)
 venv: $(STAMP)
 
 lab: $(STAMP)
-	$(VENV)/bin/jupyter lab notebooks/00_index.ipynb
+	$(VENV)/bin/jupyter lab $(LAB_FLAGS) notebooks/00_index.ipynb
 
 # Everything: unit/property tests, nbval on every notebook, browser tests.
 test: $(STAMP)

@@ -78,7 +78,7 @@ def _chain_fk(base_pos, base_rot, offsets, euler):
 
 
 def ccd(base_position, base_rotation, offsets, limits, target, initial, tol=DEFAULT_TOL,
-        max_iter=30, min_bend=1e-3):  # fmt: skip
+        max_iter=30, min_bend=1e-3, straighten=0.5):  # fmt: skip
     """Cyclic coordinate descent on one chain, for N targets at once (Algorithm 3.1).
 
     Parameters
@@ -103,6 +103,15 @@ def ccd(base_position, base_rotation, offsets, limits, target, initial, tol=DEFA
     min_bend : float
         Smallest bend (rad) a hinge with a 0 lower limit keeps while iterating,
         so that a straight knee is not a dead point.
+    straighten : float
+        In one step such a hinge may straighten at most to this fraction of its
+        current bend. Pointing the shin straight at a far target snaps the knee
+        straight, and a straight knee is where CCD stalls: a leg that must end up
+        nearly straight still converges (the bend halves each sweep), but one
+        that must stay bent no longer falls into the dead point. Measured on
+        random reachable targets (``python -m jumplab.bench``): CCD is slow when
+        the answer is a nearly straight knee (< 30 deg), the known weak spot of
+        CCD near a singular chain.
 
     Returns
     -------
@@ -153,10 +162,24 @@ def ccd(base_position, base_rotation, offsets, limits, target, initial, tol=DEFA
                 turn = np.arctan2(np.sum(axis * np.cross(up, vp), -1), np.sum(up * vp, -1))
                 ang = euler[:, j, k] + np.where(active, turn, 0.0)
                 ang = (ang + np.pi) % (2 * np.pi) - np.pi
-                euler[:, j, k] = np.clip(ang, loop_lo[j, k], limits[j, k, 1])
+                lo = loop_lo[j, k]
+                if dead[j, k]:
+                    # never straighten more than half-way in one step: snapping to
+                    # straight is what lands CCD on the dead point
+                    lo = np.maximum(lo, straighten * euler[:, j, k])
+                euler[:, j, k] = np.clip(ang, lo, limits[j, k, 1])
         pos, rot = _chain_fk(bpos, brot, offsets, euler)
         err = np.linalg.norm(pos[:, -1] - tgt, axis=-1)
     return CCDResult(euler, pos, err, iters, err <= tol)
+
+
+def _rotation_angle(r):
+    """Angle (rad) of rotation matrices (..., 3, 3); atan2 keeps small angles exact."""
+    sin = 0.5 * np.linalg.norm(
+        np.stack([r[..., 2, 1] - r[..., 1, 2], r[..., 0, 2] - r[..., 2, 0],
+                  r[..., 1, 0] - r[..., 0, 1]], -1), axis=-1)  # fmt: skip
+    cos = 0.5 * (np.trace(r, axis1=-2, axis2=-1) - 1.0)
+    return np.arctan2(sin, cos)
 
 
 def _euler_axis(parent, e, k):
@@ -306,7 +329,7 @@ def solve_legs(character, pelvis_position, stance, pelvis_euler=None, upper_eule
         euler[:, chain[2]] = ank
         foot = shank @ euler_to_matrix(ank)
         rel = np.swapaxes(foot, -1, -2) @ stance.foot_rotation[s]
-        ang = np.arccos(np.clip((np.trace(rel, axis1=-2, axis2=-1) - 1) / 2, -1, 1))
+        ang = _rotation_angle(rel)
         worst_err = np.maximum(worst_err, res.error)
         worst_foot = np.maximum(worst_foot, ang)
         worst_it = np.maximum(worst_it, res.iterations)

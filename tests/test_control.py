@@ -39,9 +39,12 @@ def test_vector_errors_and_reset():
 def test_pd_drives_a_point_to_its_target():
     # the windup use: move the pelvis towards the chosen sample, frame by frame
     x, target, pd = 0.0, 1.0, jl.PID()
-    for _ in range(60):
+    path = []
+    for _ in range(100):
         x += pd.step(target - x)
+        path.append(x)
     assert x == pytest.approx(target, abs=1e-6)
+    assert max(path) <= target + 1e-12  # these gains do not overshoot
 
 
 @pytest.mark.parametrize("kw", [{"kp": -1}, {"kd": np.nan}, {"ki": -0.1}])

@@ -103,7 +103,7 @@ def test_forward_kinematics_batched_equals_single():
 def test_clamp_always_lands_inside_limits(e):
     c = SK.clamp(e)
     assert SK.within_limits(c)
-    inside = SK.within_limits(e)
+    inside = SK.within_limits(e, atol=0.0)
     if inside:
         np.testing.assert_array_equal(c, e)
 
