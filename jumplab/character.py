@@ -119,10 +119,20 @@ def _leg(side: str, sign: float, m: dict, ankle: str) -> list[Joint]:
         ankle_limits = _DEG(pitch=(-40, 45), yaw=(-15, 15), roll=(-25, 25))
     abduct = (-25, 40) if sign > 0 else (-40, 25)
     return [
-        Joint(f"hip_{s}", "pelvis", (sign * 0.09, 0.0, 0.0), m["thigh"] / 2,
-              _DEG(pitch=(-120, 20), roll=abduct)),  # fmt: skip
-        Joint(f"knee_{s}", f"hip_{s}", (0.0, -0.42, 0.0), m["thigh"] / 2 + m["shank"] / 2,
-              _DEG(pitch=(0, 150))),  # fmt: skip
+        Joint(
+            f"hip_{s}",
+            "pelvis",
+            (sign * 0.09, 0.0, 0.0),
+            m["thigh"] / 2,
+            _DEG(pitch=(-120, 20), roll=abduct),
+        ),  # fmt: skip
+        Joint(
+            f"knee_{s}",
+            f"hip_{s}",
+            (0.0, -0.42, 0.0),
+            m["thigh"] / 2 + m["shank"] / 2,
+            _DEG(pitch=(0, 150)),
+        ),  # fmt: skip
         Joint(f"ankle_{s}", f"knee_{s}", (0.0, -0.43, 0.0), m["shank"] / 2, ankle_limits),
         Joint(f"toe_{s}", f"ankle_{s}", (0.0, -0.08, 0.125), m["foot"] / 2),
         Joint(f"heel_{s}", f"ankle_{s}", (0.0, -0.08, -0.125), m["foot"] / 2),
@@ -135,10 +145,20 @@ def _joints(mass: float, ankle: str) -> list[Joint]:
     m = {k: v * mass for k, v in f.items()}
     torso = m["upper_trunk"] + m["middle_trunk"] + 2 * (m["upper_arm"] + m["forearm"] + m["hand"])
     joints = [
-        Joint("pelvis", None, (0.0, 0.93, 0.0), m["lower_trunk"] / 2,
-              _DEG(pitch=(-30, 30), yaw=(-45, 45), roll=(-30, 30))),  # fmt: skip
-        Joint("spine", "pelvis", (0.0, 0.10, 0.0), m["lower_trunk"] / 2 + torso / 2,
-              _DEG(pitch=(-20, 60), roll=(-30, 30))),  # fmt: skip
+        Joint(
+            "pelvis",
+            None,
+            (0.0, 0.93, 0.0),
+            m["lower_trunk"] / 2,
+            _DEG(pitch=(-30, 30), yaw=(-45, 45), roll=(-30, 30)),
+        ),  # fmt: skip
+        Joint(
+            "spine",
+            "pelvis",
+            (0.0, 0.10, 0.0),
+            m["lower_trunk"] / 2 + torso / 2,
+            _DEG(pitch=(-20, 60), roll=(-30, 30)),
+        ),  # fmt: skip
         Joint("neck", "spine", (0.0, 0.45, 0.0), torso / 2 + m["head"] / 2),
         Joint("head", "neck", (0.0, 0.22, 0.0), m["head"] / 2),
     ]
@@ -198,7 +218,11 @@ class Character:
 
     def muscle_energy(self, positions) -> np.ndarray:
         """Elastic energy (J) of every muscle, ``(..., M)``: k s^2 / 2 with s = 2 r cos(theta/2)."""
-        s = np.array([mu.r for mu in self.muscles]) * 2.0 * np.cos(self.muscle_angles(positions) / 2)
+        s = (
+            np.array([mu.r for mu in self.muscles])
+            * 2.0
+            * np.cos(self.muscle_angles(positions) / 2)
+        )
         return 0.5 * self.k * s * s
 
     def utilization(self, positions) -> np.ndarray:
@@ -209,8 +233,16 @@ class Character:
         """A copy with new spring constants (scalar or one per muscle, N/m)."""
         ks = _k_values(k, len(self.muscles))
         muscles = tuple(
-            Muscle(mu.name, mu.centre, mu.proximal, mu.distal, float(kv), mu.r,
-                   mu.proximal_fraction, mu.distal_fraction)  # fmt: skip
+            Muscle(
+                mu.name,
+                mu.centre,
+                mu.proximal,
+                mu.distal,
+                float(kv),
+                mu.r,
+                mu.proximal_fraction,
+                mu.distal_fraction,
+            )  # fmt: skip
             for mu, kv in zip(self.muscles, ks)
         )
         return Character(self.skeleton, muscles, self.bone_width, self.foot_width, self.name)
@@ -275,7 +307,15 @@ def thesis_character(
         joint, side = name.split("_")
         prox, dist = spans[joint]
         muscles.append(
-            Muscle(name, name, f"{prox}_{side}", f"{dist}_{side}", float(kv), rr,
-                   anchor_fraction, anchor_fraction)  # fmt: skip
+            Muscle(
+                name,
+                name,
+                f"{prox}_{side}",
+                f"{dist}_{side}",
+                float(kv),
+                rr,
+                anchor_fraction,
+                anchor_fraction,
+            )  # fmt: skip
         )
     return Character(skel, tuple(muscles), rr, 0.10, "thesis character")

@@ -43,7 +43,8 @@ def test_rest_pose_geometry():
 
 def test_masses_from_de_leva():
     assert sum(character.DE_LEVA_MALE.values()) + sum(
-        character.DE_LEVA_MALE[k] for k in ("upper_arm", "forearm", "hand", "thigh", "shank", "foot")
+        character.DE_LEVA_MALE[k]
+        for k in ("upper_arm", "forearm", "hand", "thigh", "shank", "foot")
     ) == pytest.approx(1.0, abs=1e-9)
     assert SK.total_mass == pytest.approx(character.THESIS_MASS)
     heavy = jl.thesis_character(mass=73.0).skeleton

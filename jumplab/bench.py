@@ -1,0 +1,191 @@
+"""Benchmarks: ``python -m jumplab.bench`` prints speed *ratios* measured in one run.
+
+Tests never assert wall-clock times; this script measures them. Ratios compare
+two ways of doing the same work on the same machine in the same process, so
+they hold when the machine's speed drifts.
+
+1. Batched CCD over 8000 pelvis (hip) targets, both legs, feet planted
+   (:func:`jumplab.ik.solve_legs`), against the same CCD called target by target
+   in a Python loop (timed on a subset, compared per target).
+2. Batched CCD per target against ``ikpy`` (a benchmark-only dependency) on the
+   same hip -> knee -> ankle chain with the same limits, solving to the same
+   tolerance; both accuracies are printed.
+
+Options: ``--quick`` (small sizes, for the test suite), ``--seed N``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+import numpy as np
+
+from .character import thesis_character
+from .ik import DEFAULT_TOL, LegStance, ccd, solve_legs
+
+
+def _best_of(fn, repeat):
+    best = np.inf
+    out = None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def hip_targets(n, rng):
+    """n pelvis positions in the balanced box below the standing pelvis (m)."""
+    return np.c_[
+        rng.uniform(-0.08, 0.08, n), rng.uniform(0.55, 0.90, n), rng.uniform(-0.08, 0.08, n)
+    ] + np.array([0.0, 0.0, 0.0])
+
+
+def bench_batched_vs_loop(n=8000, n_loop=300, seed=0, out=sys.stdout):
+    """Ratio of per-target time: CCD looped in Python vs CCD batched over n targets."""
+    ch = thesis_character()
+    sk = ch.skeleton
+    stance = LegStance.from_pose(ch, sk.offsets[0], sk.rest_pose())
+    rng = np.random.default_rng(seed)
+    targets = hip_targets(n, rng)
+    t_batch, res = _best_of(lambda: solve_legs(ch, targets, stance), 3)
+    sub = targets[:n_loop]
+
+    def loop():
+        return [solve_legs(ch, p, stance) for p in sub]
+
+    t_loop, looped = _best_of(loop, 1)
+    same = all(np.array_equal(looped[i][0][0], res[0][i]) for i in range(len(sub)))
+    per_b, per_l = t_batch / n, t_loop / len(sub)
+    conv = float(np.mean(res[2] <= DEFAULT_TOL))
+    print(f"[ik] batched CCD, {n} pelvis targets, both legs, 30 sweeps max: "
+          f"{t_batch * 1e3:.1f} ms ({per_b * 1e6:.1f} us/target); converged {conv:.1%}", file=out)  # fmt: skip
+    print(f"[ik] same CCD looped in Python ({len(sub)} targets timed): "
+          f"{per_l * 1e6:.1f} us/target; identical results: {same}", file=out)  # fmt: skip
+    print(f"[ik] ratio looped / batched per target: {per_l / per_b:.1f}x (expected >= 30x)",
+          file=out)  # fmt: skip
+    return per_l / per_b
+
+
+def _ikpy_chain(sk, side):
+    from ikpy.chain import Chain
+    from ikpy.link import OriginLink, URDFLink
+
+    hip, knee, ankle = (sk.index[f"{j}_{side}"] for j in ("hip", "knee", "ankle"))
+    lim = sk.limits
+    zero = np.zeros(3)
+    links = [
+        OriginLink(),
+        URDFLink(
+            "hip_pitch", zero, zero, rotation=np.array([1.0, 0, 0]), bounds=tuple(lim[hip, 0])
+        ),
+        URDFLink("hip_roll", zero, zero, rotation=np.array([0, 0, 1.0]), bounds=tuple(lim[hip, 2])),
+        URDFLink(
+            "knee",
+            sk.offsets[knee],
+            zero,
+            rotation=np.array([1.0, 0, 0]),
+            bounds=tuple(lim[knee, 0]),
+        ),  # fmt: skip
+        URDFLink("ankle", sk.offsets[ankle], zero, rotation=np.array([1.0, 0, 0]), bounds=(0, 0)),
+    ]
+    return Chain(links, active_links_mask=[False, True, True, True, False])
+
+
+def bench_vs_ikpy(n=200, seed=1, out=sys.stdout):
+    """Per-target time and accuracy: batched CCD vs ikpy, same leg chain and tolerance."""
+    try:
+        import ikpy  # noqa: F401
+    except ImportError:
+        print("[ikpy] ikpy is not installed (pip install -e '.[bench]'); skipped", file=out)
+        return None
+    import warnings
+
+    ch = thesis_character()
+    sk = ch.skeleton
+    ix = sk.index
+    chain_ix = [ix["hip_l"], ix["knee_l"], ix["ankle_l"]]
+    rng = np.random.default_rng(seed)
+    # ankle targets relative to the hip at the origin, from random in-limit leg poses
+    e = np.zeros((n, 3, 3))
+    e[:, 0, 0] = rng.uniform(np.radians(-100), np.radians(10), n)
+    e[:, 0, 2] = rng.uniform(np.radians(-20), np.radians(35), n)
+    e[:, 1, 0] = rng.uniform(np.radians(40), np.radians(140), n)
+    from .ik import _chain_fk
+
+    eye = np.broadcast_to(np.eye(3), (n, 3, 3))
+    hip = np.zeros((n, 3))
+    targets = _chain_fk(hip, eye, sk.offsets[chain_ix], e)[0][:, -1]
+    start = np.array([[-0.2, 0, 0], [0.4, 0, 0], [0, 0, 0]])
+    t_ccd, res = _best_of(lambda: ccd(hip, eye, sk.offsets[chain_ix], sk.limits[chain_ix],
+                                      targets, start, max_iter=100), 3)  # fmt: skip
+    chain = _ikpy_chain(sk, "l")
+    init = [0.0, -0.2, 0.0, 0.4, 0.0]
+
+    def run_ikpy():
+        errs = []
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            for t in targets:
+                q = chain.inverse_kinematics(t, initial_position=init)
+                errs.append(np.linalg.norm(chain.forward_kinematics(q)[:3, 3] - t))
+        return np.array(errs)
+
+    t_ikpy, ikpy_err = _best_of(run_ikpy, 1)
+    per_c, per_i = t_ccd / n, t_ikpy / n
+    print(f"[ikpy] {n} leg targets: batched CCD {per_c * 1e6:.1f} us/target, "
+          f"ikpy {per_i * 1e6:.1f} us/target; ratio ikpy / CCD {per_i / per_c:.1f}x", file=out)  # fmt: skip
+    print(f"[ikpy] accuracy (m): CCD median {np.median(res.error):.2e} max {res.error.max():.2e} "
+          f"(tol {DEFAULT_TOL:g}, converged {res.converged.mean():.1%}); ikpy median "
+          f"{np.median(ikpy_err):.2e} max {ikpy_err.max():.2e} "
+          f"(within tol {np.mean(ikpy_err <= DEFAULT_TOL):.1%})", file=out)  # fmt: skip
+    return per_i / per_c
+
+
+def bench_ccd_convergence(n=20000, seed=2, out=sys.stdout):
+    """How many CCD sweeps random reachable leg targets need, by knee bend of the answer."""
+    ch = thesis_character()
+    sk = ch.skeleton
+    ix = sk.index
+    chain_ix = [ix["hip_l"], ix["knee_l"], ix["ankle_l"]]
+    from .ik import _chain_fk
+
+    rng = np.random.default_rng(seed)
+    e = np.zeros((n, 3, 3))
+    e[:, 0, 0] = rng.uniform(np.radians(-100), np.radians(10), n)
+    e[:, 0, 2] = rng.uniform(np.radians(-20), np.radians(35), n)
+    e[:, 1, 0] = rng.uniform(0, np.radians(140), n)
+    eye = np.broadcast_to(np.eye(3), (n, 3, 3))
+    hip = np.zeros((n, 3))
+    targets = _chain_fk(hip, eye, sk.offsets[chain_ix], e)[0][:, -1]
+    start = np.array([[-0.2, 0, 0], [0.4, 0, 0], [0, 0, 0]])
+    res = ccd(hip, eye, sk.offsets[chain_ix], sk.limits[chain_ix], targets, start, max_iter=100)
+    knee = np.degrees(e[:, 1, 0])
+    for lo, hi in ((0, 20), (20, 40), (40, 90), (90, 140)):
+        m = (knee >= lo) & (knee < hi)
+        print(f"[ccd] knee {lo:3d}-{hi:3d} deg: converged in <=30 sweeps "
+              f"{np.mean(res.converged[m] & (res.iterations[m] <= 30)):.1%}, in <=100 "
+              f"{res.converged[m].mean():.1%}, median sweeps {np.median(res.iterations[m]):.0f}",
+              file=out)  # fmt: skip
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="python -m jumplab.bench", description=__doc__.split("\n")[0])
+    p.add_argument("--quick", action="store_true", help="small sizes (for tests)")
+    p.add_argument("--seed", type=int, default=0)
+    a = p.parse_args(argv)
+    if a.quick:
+        bench_batched_vs_loop(n=400, n_loop=20, seed=a.seed)
+        bench_vs_ikpy(n=10, seed=a.seed + 1)
+        bench_ccd_convergence(n=500, seed=a.seed + 2)
+    else:
+        bench_batched_vs_loop(seed=a.seed)
+        bench_vs_ikpy(seed=a.seed + 1)
+        bench_ccd_convergence(seed=a.seed + 2)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,13 @@
+"""The benchmark script runs and prints its ratios (no wall-clock assertions)."""
+
+import subprocess
+import sys
+
+
+def test_bench_quick_prints_ratios():
+    out = subprocess.run([sys.executable, "-m", "jumplab.bench", "--quick"], capture_output=True,
+                         text=True, timeout=300, check=True).stdout  # fmt: skip
+    assert "ratio looped / batched per target" in out
+    assert "identical results: True" in out
+    assert "[ccd] knee" in out
+    assert "ratio ikpy / CCD" in out or "ikpy is not installed" in out
