@@ -1,0 +1,168 @@
+"""The scene: the ground and boxes, and the downward ray casts that detect landing (3.6.3).
+
+"Ray casts are made from above toe, heel, and middle of the foot, starting above
+and passing through the points to produce a longer ray for more stable results.
+Once one of these ray casts indicates the feet have touched such a surface, the
+character enters the landing phase" (section 3.6.3). Every surface here is
+horizontal (the ground plane and the tops of axis-aligned boxes), so a
+downward ray's first hit is the highest surface top below its origin.
+
+All queries are vectorized over any number of points.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import JumpError, as_vector, check_finite, check_positive
+
+__all__ = ["Box", "Scene", "RayHits"]
+
+
+@dataclass(frozen=True)
+class Box:
+    """An axis-aligned box obstacle or platform.
+
+    Parameters
+    ----------
+    center : 3 floats
+        Centre of the box, m.
+    size : 3 floats
+        Full extents along x, y, z, m, each > 0.
+    """
+
+    center: tuple
+    size: tuple
+
+    def __post_init__(self):
+        c = as_vector("center", self.center)
+        s = as_vector("size", self.size)
+        if c.shape != (3,) or s.shape != (3,):
+            raise JumpError("center and size of a Box must each be one 3-vector")
+        check_positive("size", s, "m")
+        object.__setattr__(self, "center", tuple(float(v) for v in c))
+        object.__setattr__(self, "size", tuple(float(v) for v in s))
+
+    @classmethod
+    def on_ground(cls, x, z, height, width=1.0, depth=1.0) -> "Box":
+        """A box standing on the ground (y = 0) with its top at ``height`` m."""
+        return cls((x, height / 2.0, z), (width, height, depth))
+
+    @property
+    def lo(self) -> np.ndarray:
+        """Lowest corner, m."""
+        return np.asarray(self.center) - 0.5 * np.asarray(self.size)
+
+    @property
+    def hi(self) -> np.ndarray:
+        """Highest corner, m."""
+        return np.asarray(self.center) + 0.5 * np.asarray(self.size)
+
+    @property
+    def top(self) -> float:
+        """Height of the top face, m."""
+        return float(self.hi[1])
+
+
+@dataclass
+class RayHits:
+    """Result of :meth:`Scene.raycast_down` for N rays.
+
+    Attributes
+    ----------
+    hit : ndarray of bool, (N,)
+    point : ndarray, (N, 3)
+        Where each ray first meets a surface (NaN where it misses), m.
+    distance : ndarray, (N,)
+        From the ray's origin to the hit, m (inf where it misses).
+    surface : ndarray of int, (N,)
+        -1 for the ground, i for box i, -2 for a miss.
+    """
+
+    hit: np.ndarray
+    point: np.ndarray
+    distance: np.ndarray
+    surface: np.ndarray
+
+
+@dataclass(frozen=True)
+class Scene:
+    """The ground plane (y = ``ground_height``) and a tuple of :class:`Box` es."""
+
+    boxes: tuple = field(default_factory=tuple)
+    ground_height: float = 0.0
+
+    def __post_init__(self):
+        boxes = tuple(self.boxes)
+        for b in boxes:
+            if not isinstance(b, Box):
+                raise JumpError(f"boxes must be jumplab.Box objects, got {type(b).__name__}")
+        object.__setattr__(self, "boxes", boxes)
+        object.__setattr__(
+            self, "ground_height", float(check_finite("ground_height", self.ground_height))
+        )
+
+    @classmethod
+    def flat(cls) -> "Scene":
+        """Just the ground at y = 0."""
+        return cls()
+
+    def _arrays(self):
+        if not self.boxes:
+            return np.zeros((0, 3)), np.zeros((0, 3))
+        return np.stack([b.lo for b in self.boxes]), np.stack([b.hi for b in self.boxes])
+
+    def contains(self, points) -> np.ndarray:
+        """Whether each point (..., 3) is strictly inside a box or below the ground."""
+        p = as_vector("points", points)
+        lo, hi = self._arrays()
+        inside = np.zeros(p.shape[:-1], dtype=bool)
+        if len(lo):
+            q = p[..., None, :]
+            inside = np.any(np.all((q > lo) & (q < hi), axis=-1), axis=-1)
+        return inside | (p[..., 1] < self.ground_height)
+
+    def surface_height(self, points) -> np.ndarray:
+        """Height of the highest surface top at or below each point's height, (...), m.
+
+        The ground counts everywhere; a box counts where the point is over its
+        footprint (x, z inside) and not below its top.
+        """
+        return self.raycast_down(points).point[..., 1]
+
+    def raycast_down(self, origins, length=np.inf) -> RayHits:
+        """Cast rays straight down (-y) from ``origins`` (..., 3), at most ``length`` m long.
+
+        A ray that starts inside a box hits at once (distance 0): the point is
+        already in contact.
+        """
+        o = as_vector("origins", origins)
+        shape = o.shape[:-1]
+        o = o.reshape(-1, 3)
+        length = float(check_positive("length", length, "m")) if np.isfinite(length) else np.inf
+        n = o.shape[0]
+        best = np.full(n, -np.inf)  # height of the first surface met
+        surf = np.full(n, -2)
+        ground_ok = o[:, 1] >= self.ground_height
+        best = np.where(ground_ok, self.ground_height, best)
+        surf = np.where(ground_ok, -1, surf)
+        lo, hi = self._arrays()
+        for i in range(len(lo)):
+            over = (o[:, 0] >= lo[i, 0]) & (o[:, 0] <= hi[i, 0])
+            over &= (o[:, 2] >= lo[i, 2]) & (o[:, 2] <= hi[i, 2])
+            inside = over & (o[:, 1] > lo[i, 1]) & (o[:, 1] < hi[i, 1])
+            top = np.where(inside, o[:, 1], hi[i, 1])  # inside: contact at the origin
+            hits = over & (o[:, 1] >= top) & (top > best)
+            best = np.where(hits, top, best)
+            surf = np.where(hits, i, surf)
+        dist = o[:, 1] - best
+        hit = np.isfinite(best) & (dist <= length)
+        point = np.where(hit[:, None], np.c_[o[:, 0], best, o[:, 2]], np.nan)
+        return RayHits(
+            hit.reshape(shape),
+            point.reshape(shape + (3,)),
+            np.where(hit, dist, np.inf).reshape(shape),
+            np.where(hit, surf, -2).reshape(shape),
+        )
