@@ -14,6 +14,7 @@ module                    thesis         holds
 :mod:`.balance`           3.3            centre of mass, support polygon
 :mod:`.ik`                3.4            CCD (batched), analytic two-bone leg
 :mod:`.control`           3.2.1          PD / PID
+:mod:`.sampling`          3.6.1          the energy method's sample field
 :mod:`.scene`             3.6.3          ground, boxes, downward ray casts
 :mod:`.tables`            3.1, 3.2       the thesis's tables as DataFrames
 ========================  =============  ==========================================
@@ -22,7 +23,18 @@ Conventions: SI units (m, s, kg, N, J, rad); y up; the character faces +z;
 gravity defaults to the thesis's (0, -10, 0) m/s^2.
 """
 
-from . import balance, character, control, ik, kinematics, muscles, scene, skeleton, tables
+from . import (
+    balance,
+    character,
+    control,
+    ik,
+    kinematics,
+    muscles,
+    sampling,
+    scene,
+    skeleton,
+    tables,
+)
 from .character import TABLE_5_1, Character, thesis_character
 from .control import PID, pid_series
 from .environment import check_environment
@@ -57,6 +69,7 @@ __all__ = [
     "kinetic_energy",
     "muscles",
     "pid_series",
+    "sampling",
     "skeleton",
     "tables",
     "takeoff_velocity",

@@ -11,6 +11,9 @@ they hold when the machine's speed drifts.
    same hip -> knee -> ankle chain with the same limits, solving to the same
    tolerance; both accuracies are printed.
 
+3. The energy method's sample field on a 20^3 grid, vectorized against the same
+   computation looped per sample, and its cost at 10^3, 20^3 and 40^3 samples.
+
 Options: ``--quick`` (small sizes, for the test suite), ``--seed N``.
 """
 
@@ -171,6 +174,34 @@ def bench_ccd_convergence(n=20000, seed=2, out=sys.stdout):
               file=out)  # fmt: skip
 
 
+def bench_sample_field(sizes=(10, 20, 40), n_loop=200, out=sys.stdout):
+    """The energy field (3.6.1): vectorized vs per-sample loop, and its growth with N."""
+    from .sampling import energy_field, solve_legs_analytic
+
+    ch = thesis_character()
+    sk = ch.skeleton
+    stance = LegStance.from_pose(ch, sk.offsets[0], sk.rest_pose())
+    times = {}
+    for g in sizes:
+        times[g], field = _best_of(lambda g=g: energy_field(ch, grid=g), 3 if g <= 20 else 1)
+        print(f"[field] {g}^3 = {g**3} samples: {times[g] * 1e3:.1f} ms "
+              f"({times[g] / g**3 * 1e6:.2f} us/sample)", file=out)  # fmt: skip
+        if g == 20:
+            sub = field.pelvis[:: max(1, g**3 // n_loop)]
+
+            def loop():
+                return [ch.muscle_energy(solve_legs_analytic(ch, p, stance)[1]).sum() for p in sub]
+
+            t_loop, _ = _best_of(loop, 1)
+            ratio = (t_loop / len(sub)) / (times[g] / g**3)
+            print(f"[field] 20^3 vectorized vs looped per sample ({len(sub)} timed): "
+                  f"{ratio:.0f}x (expected >= 50x)", file=out)  # fmt: skip
+    g0, g1 = sizes[0], sizes[-1]
+    growth = (times[g1] / times[g0]) / ((g1 / g0) ** 3)
+    print(f"[field] cost per sample at {g1}^3 relative to {g0}^3: {growth:.2f} (1 = linear)",
+          file=out)  # fmt: skip
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m jumplab.bench", description=__doc__.split("\n")[0])
     p.add_argument("--quick", action="store_true", help="small sizes (for tests)")
@@ -180,10 +211,12 @@ def main(argv=None):
         bench_batched_vs_loop(n=400, n_loop=20, seed=a.seed)
         bench_vs_ikpy(n=10, seed=a.seed + 1)
         bench_ccd_convergence(n=500, seed=a.seed + 2)
+        bench_sample_field(sizes=(5, 20), n_loop=20)
     else:
         bench_batched_vs_loop(seed=a.seed)
         bench_vs_ikpy(seed=a.seed + 1)
         bench_ccd_convergence(seed=a.seed + 2)
+        bench_sample_field()
     return 0
 
 

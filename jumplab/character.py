@@ -102,7 +102,13 @@ TABLE_5_1 = {
 }
 
 #: Total mass (kg) of the thesis's character when none is given. The thesis never
-#: states it; see :func:`thesis_character` for the inference.
+#: states it, but chapter 5 reports forward jumps up to 1.9 m (t_air = 0.5 s) at
+#: k = 20000. That jump needs E_k = m |v0|^2 / 2 = 10.345 J/kg * m, and the most
+#: elastic energy this character stores while balanced with its feet planted is
+#: about 345 J (:func:`jumplab.sampling.energy_field`, 40^3 grid), so the thesis's
+#: character can weigh at most about 33 kg; 30 kg leaves a 10 % margin. (With
+#: these springs a real adult, :data:`ADULT_MASS`, cannot store enough even for
+#: the 1 m jump, 5.125 J/kg; tests check both statements.)
 THESIS_MASS = 30.0
 
 #: A realistic adult male body mass (kg) for comparison (de Leva's subjects: 73 kg).

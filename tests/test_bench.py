@@ -10,4 +10,5 @@ def test_bench_quick_prints_ratios():
     assert "ratio looped / batched per target" in out
     assert "identical results: True" in out
     assert "[ccd] knee" in out
+    assert "vectorized vs looped per sample" in out
     assert "ratio ikpy / CCD" in out or "ikpy is not installed" in out

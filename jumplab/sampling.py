@@ -1,0 +1,200 @@
+"""The sample field of the energy method (thesis sections 3.5.2.1 and 3.6.1, Figure 3.5).
+
+"Samples were collected at regular intervals within a bounding box defined by
+the character's supporting polygon, the ground, and the height of the
+character's pelvis at full extension. The pelvis was repositioned and the
+resulting elastic potential energy measured. Candidate samples were selected by
+finding all samples with E_kinetic - E_elastic <= eps E_kinetic, and the
+candidate with the lowest incurred balance error was selected" (3.6.1).
+
+For every pelvis position of the grid, at once: both legs are solved with the
+feet planted, the six muscles' elastic energy is summed, and the balance error
+is measured. A sample is *feasible* when both legs reach their planted ankles
+within every joint limit and the feet can lie flat. No Python loop runs over
+samples.
+
+**IK used here.** The field solves the legs with the closed-form two-bone
+solution (:func:`jumplab.ik.two_bone_leg`), the exact point that the thesis's
+CCD converges to; ``ik="ccd"`` uses batched CCD instead (slower: CCD needs many
+sweeps where the answer is a nearly straight knee, see ``python -m
+jumplab.bench``). Tests check the two agree wherever CCD converges.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .balance import character_balance
+from .errors import JumpError, check_in_range
+from .ik import DEFAULT_TOL, LegStance, _rotation_angle, solve_legs, two_bone_leg
+from .rotations import euler_to_matrix, matrix_to_euler
+
+__all__ = ["SampleField", "balanced_box", "solve_legs_analytic", "energy_field"]
+
+
+def balanced_box(character, stance=None):
+    """The box samples are drawn from: the support polygon's (x, z) rectangle x [ground, standing pelvis].
+
+    Returns
+    -------
+    lo, hi : ndarray, (3,)
+        Opposite corners, m.
+    """
+    skel = character.skeleton
+    rest, _ = skel.forward_kinematics(skel.offsets[0], skel.rest_pose())
+    corners = character_balance(character, rest)["corners"]
+    lo = np.array([corners[:, 0].min(), corners[:, 1].min(), corners[:, 2].min()])
+    hi = np.array([corners[:, 0].max(), rest[0, 1], corners[:, 2].max()])
+    return lo, hi
+
+
+def solve_legs_analytic(character, pelvis_position, stance, atol=1e-9):
+    """Whole-body poses with the pelvis at N positions, legs solved in closed form.
+
+    Same outputs as :func:`jumplab.ik.solve_legs` (euler, positions, error,
+    foot_error) plus ``feasible`` (N,): both legs reach, every joint within its
+    limits (to ``atol`` rad) and both feet flat. Infeasible samples are returned
+    clamped to the limits.
+    """
+    skel = character.skeleton
+    ix = skel.index
+    pp = np.asarray(pelvis_position, dtype=float).reshape(-1, 3)
+    n = pp.shape[0]
+    euler = np.zeros((n, len(skel), 3))
+    feasible = np.ones(n, dtype=bool)
+    foot_err = np.zeros(n)
+    lim = skel.limits
+    for s in "lr":
+        h, k, a = ix[f"hip_{s}"], ix[f"knee_{s}"], ix[f"ankle_{s}"]
+        hip = pp + skel.offsets[h]
+        l1, l2 = np.linalg.norm(skel.offsets[k]), np.linalg.norm(skel.offsets[a])
+        he, ke, reach = two_bone_leg(hip, stance.ankle[s], l1, l2)
+        shank = euler_to_matrix(he) @ euler_to_matrix(ke)
+        ae = matrix_to_euler(np.swapaxes(shank, -1, -2) @ stance.foot_rotation[s])
+        for j, e in ((h, he), (k, ke), (a, ae)):
+            inside = np.all((e >= lim[j, :, 0] - atol) & (e <= lim[j, :, 1] + atol), axis=-1)
+            feasible &= inside
+            euler[:, j] = np.clip(e, lim[j, :, 0], lim[j, :, 1])
+        feasible &= reach
+        foot = shank @ euler_to_matrix(euler[:, a])
+        foot_err = np.maximum(
+            foot_err, _rotation_angle(np.swapaxes(foot, -1, -2) @ stance.foot_rotation[s])
+        )
+    positions, _ = skel.forward_kinematics(pp, euler)
+    err = np.zeros(n)
+    for s in "lr":
+        err = np.maximum(
+            err, np.linalg.norm(positions[:, ix[f"ankle_{s}"]] - stance.ankle[s], axis=-1)
+        )
+    return euler, positions, err, foot_err, feasible
+
+
+@dataclass
+class SampleField:
+    """The energy method's samples (section 3.6.1) over a regular grid.
+
+    Attributes
+    ----------
+    shape : tuple of 3 ints
+        Grid resolution along x, y, z.
+    pelvis : ndarray, (N, 3)
+        Sampled pelvis positions, m (N = prod(shape), x slowest).
+    energy : ndarray, (N,)
+        Total elastic energy of the six muscles, J.
+    muscle_energy : ndarray, (N, M)
+        Per muscle, J, in the character's muscle order.
+    balance_error : ndarray, (N, 2)
+        (x, z) CoM offset from the support polygon's centre, m.
+    balanced : ndarray of bool, (N,)
+        CoM projects inside the support polygon.
+    feasible : ndarray of bool, (N,)
+        Legs reach the planted feet within all joint limits, feet flat.
+    needed_energy : float or None
+        E_k = m |v0|^2 / 2 the jump needs, J.
+    epsilon : float
+        Error allowance of the candidate test.
+    """
+
+    shape: tuple
+    pelvis: np.ndarray
+    energy: np.ndarray
+    muscle_energy: np.ndarray
+    balance_error: np.ndarray
+    balanced: np.ndarray
+    feasible: np.ndarray
+    needed_energy: float | None
+    epsilon: float
+
+    @property
+    def usable(self) -> np.ndarray:
+        """Feasible and balanced samples, (N,) bool."""
+        return self.feasible & self.balanced
+
+    @property
+    def max_storable(self) -> float:
+        """Most elastic energy any usable sample stores, J."""
+        return float(self.energy[self.usable].max()) if self.usable.any() else 0.0
+
+    @property
+    def candidates(self) -> np.ndarray:
+        """Usable samples with ``E_k - E_elastic <= eps E_k`` (section 3.6.1), (N,) bool."""
+        if self.needed_energy is None:
+            return np.zeros_like(self.usable)
+        ek = self.needed_energy
+        return self.usable & (ek - self.energy <= self.epsilon * ek)
+
+    @property
+    def chosen(self) -> int | None:
+        """Index of the candidate with the least balance error, or None if there is none."""
+        c = np.flatnonzero(self.candidates)
+        if c.size == 0:
+            return None
+        return int(c[np.argmin(np.linalg.norm(self.balance_error[c], axis=-1))])
+
+
+def energy_field(character, needed_energy=None, grid=(20, 20, 20), epsilon=0.05, ik="analytic",
+                 stance=None, max_iter=100):  # fmt: skip
+    """Sample the balanced box on a regular grid and measure every sample (section 3.6.1).
+
+    Parameters
+    ----------
+    character : Character
+    needed_energy : float, optional
+        Kinetic energy the jump needs, J (selects candidates).
+    grid : int or 3 ints
+        Samples along x, y, z (each >= 2).
+    epsilon : float
+        Error allowance in [0, 1) (the thesis does not state its value).
+    ik : {"analytic", "ccd"}
+    stance : LegStance, optional
+        Planted feet; default the rest pose's.
+
+    Returns
+    -------
+    SampleField
+    """
+    g = np.broadcast_to(np.asarray(grid), (3,))
+    if np.any(g < 2) or np.any(g != np.round(g)):
+        raise JumpError(f"grid must be whole numbers >= 2 per axis, got {grid!r}")
+    eps = float(check_in_range("epsilon", epsilon, 0.0, 1.0, high_open=True))
+    if ik not in ("analytic", "ccd"):
+        raise JumpError(f"ik must be 'analytic' or 'ccd', got {ik!r}")
+    skel = character.skeleton
+    if stance is None:
+        stance = LegStance.from_pose(character, skel.offsets[0], skel.rest_pose())
+    lo, hi = balanced_box(character, stance)
+    axes = [np.linspace(lo[i], hi[i], int(g[i])) for i in range(3)]
+    pelvis = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
+    if ik == "analytic":
+        _, pos, _, _, feasible = solve_legs_analytic(character, pelvis, stance)
+    else:
+        euler, pos, err, foot_err, _ = solve_legs(character, pelvis, stance, max_iter=max_iter)
+        feasible = (err <= DEFAULT_TOL) & (foot_err < 1e-9) & skel.within_limits(euler)
+    bal = character_balance(character, pos)
+    me = character.muscle_energy(pos)
+    return SampleField(
+        tuple(int(v) for v in g), pelvis, me.sum(-1), me, bal["error"], bal["inside"], feasible,
+        None if needed_energy is None else float(needed_energy), eps,
+    )  # fmt: skip
