@@ -97,6 +97,27 @@ def _ikpy_chain(sk, side):
     return Chain(links, active_links_mask=[False, True, True, True, False])
 
 
+def leg_targets(sk, n, seed, knee_deg):
+    """Ankle targets from random in-limit poses of the left leg, hip socket at the origin.
+
+    Returns the chain's joint indices, the hip positions (n, 3), the pelvis
+    rotations (n, 3, 3), the targets (n, 3) and the poses (n, 3, 3) that made them.
+    """
+    from .ik import _chain_fk
+
+    ix = sk.index
+    chain_ix = [ix["hip_l"], ix["knee_l"], ix["ankle_l"]]
+    rng = np.random.default_rng(seed)
+    e = np.zeros((n, 3, 3))
+    e[:, 0, 0] = rng.uniform(np.radians(-100), np.radians(10), n)
+    e[:, 0, 2] = rng.uniform(np.radians(-20), np.radians(35), n)
+    e[:, 1, 0] = rng.uniform(np.radians(knee_deg[0]), np.radians(knee_deg[1]), n)
+    eye = np.broadcast_to(np.eye(3), (n, 3, 3))
+    hip = np.zeros((n, 3))
+    targets = _chain_fk(hip, eye, sk.offsets[chain_ix], e)[0][:, -1]
+    return chain_ix, hip, eye, targets, e
+
+
 def bench_vs_ikpy(n=200, seed=1, out=sys.stdout):
     """Per-target time and accuracy: batched CCD vs ikpy, same leg chain and tolerance."""
     try:
@@ -106,21 +127,8 @@ def bench_vs_ikpy(n=200, seed=1, out=sys.stdout):
         return None
     import warnings
 
-    ch = thesis_character()
-    sk = ch.skeleton
-    ix = sk.index
-    chain_ix = [ix["hip_l"], ix["knee_l"], ix["ankle_l"]]
-    rng = np.random.default_rng(seed)
-    # ankle targets relative to the hip at the origin, from random in-limit leg poses
-    e = np.zeros((n, 3, 3))
-    e[:, 0, 0] = rng.uniform(np.radians(-100), np.radians(10), n)
-    e[:, 0, 2] = rng.uniform(np.radians(-20), np.radians(35), n)
-    e[:, 1, 0] = rng.uniform(np.radians(40), np.radians(140), n)
-    from .ik import _chain_fk
-
-    eye = np.broadcast_to(np.eye(3), (n, 3, 3))
-    hip = np.zeros((n, 3))
-    targets = _chain_fk(hip, eye, sk.offsets[chain_ix], e)[0][:, -1]
+    sk = thesis_character().skeleton
+    chain_ix, hip, eye, targets, _ = leg_targets(sk, n, seed, knee_deg=(40, 140))
     start = np.array([[-0.2, 0, 0], [0.4, 0, 0], [0, 0, 0]])
     t_ccd, res = _best_of(lambda: ccd(hip, eye, sk.offsets[chain_ix], sk.limits[chain_ix],
                                       targets, start, max_iter=100), 3)  # fmt: skip
@@ -149,20 +157,8 @@ def bench_vs_ikpy(n=200, seed=1, out=sys.stdout):
 
 def bench_ccd_convergence(n=20000, seed=2, out=sys.stdout):
     """How many CCD sweeps random reachable leg targets need, by knee bend of the answer."""
-    ch = thesis_character()
-    sk = ch.skeleton
-    ix = sk.index
-    chain_ix = [ix["hip_l"], ix["knee_l"], ix["ankle_l"]]
-    from .ik import _chain_fk
-
-    rng = np.random.default_rng(seed)
-    e = np.zeros((n, 3, 3))
-    e[:, 0, 0] = rng.uniform(np.radians(-100), np.radians(10), n)
-    e[:, 0, 2] = rng.uniform(np.radians(-20), np.radians(35), n)
-    e[:, 1, 0] = rng.uniform(0, np.radians(140), n)
-    eye = np.broadcast_to(np.eye(3), (n, 3, 3))
-    hip = np.zeros((n, 3))
-    targets = _chain_fk(hip, eye, sk.offsets[chain_ix], e)[0][:, -1]
+    sk = thesis_character().skeleton
+    chain_ix, hip, eye, targets, e = leg_targets(sk, n, seed, knee_deg=(0, 140))
     start = np.array([[-0.2, 0, 0], [0.4, 0, 0], [0, 0, 0]])
     res = ccd(hip, eye, sk.offsets[chain_ix], sk.limits[chain_ix], targets, start, max_iter=100)
     knee = np.degrees(e[:, 1, 0])
