@@ -120,9 +120,9 @@ _DEG = JointLimits.degrees
 def _leg(side: str, sign: float, m: dict, ankle: str) -> list[Joint]:
     s = side
     if ankle == "hinge":
-        ankle_limits = _DEG(pitch=(-40, 45))
+        ankle_limits = _DEG(pitch=(-45, 50))
     else:
-        ankle_limits = _DEG(pitch=(-40, 45), yaw=(-15, 15), roll=(-25, 25))
+        ankle_limits = _DEG(pitch=(-45, 50), yaw=(-15, 15), roll=(-25, 25))
     abduct = (-25, 40) if sign > 0 else (-40, 25)
     return [
         Joint(

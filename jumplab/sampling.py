@@ -91,6 +91,32 @@ def solve_legs_analytic(character, pelvis_position, stance, atol=1e-9):
     return euler, positions, err, foot_err, feasible
 
 
+def _grid_bfs(ok, seed):
+    """Breadth-first steps over a boolean 3-D grid from flat index ``seed`` (26-neighbourhood).
+
+    Vectorized: each step dilates the whole reached set at once.
+    """
+    dist = np.full(ok.shape, -1, dtype=int)
+    s = np.unravel_index(seed, ok.shape)
+    if not ok[s]:
+        return dist
+    dist[s] = 0
+    front = np.zeros(ok.shape, dtype=bool)
+    front[s] = True
+    step = 0
+    while front.any():
+        step += 1
+        pad = np.pad(front, 1)
+        grown = np.zeros_like(front)
+        n0, n1, n2 = ok.shape
+        for o in np.ndindex(3, 3, 3):
+            if o != (1, 1, 1):
+                grown |= pad[o[0] : o[0] + n0, o[1] : o[1] + n1, o[2] : o[2] + n2]
+        front = grown & ok & (dist < 0)
+        dist[front] = step
+    return dist
+
+
 @dataclass
 class SampleField:
     """The energy method's samples (section 3.6.1) over a regular grid.
@@ -105,6 +131,8 @@ class SampleField:
         Total elastic energy of the six muscles, J.
     muscle_energy : ndarray, (N, M)
         Per muscle, J, in the character's muscle order.
+    utilization : ndarray, (N, M)
+        Per muscle, (1 + cos theta) / 2: how bent each joint is (section 3.2.2).
     balance_error : ndarray, (N, 2)
         (x, z) CoM offset from the support polygon's centre, m.
     balanced : ndarray of bool, (N,)
@@ -121,6 +149,7 @@ class SampleField:
     pelvis: np.ndarray
     energy: np.ndarray
     muscle_energy: np.ndarray
+    utilization: np.ndarray
     balance_error: np.ndarray
     balanced: np.ndarray
     feasible: np.ndarray
@@ -129,8 +158,79 @@ class SampleField:
 
     @property
     def usable(self) -> np.ndarray:
-        """Feasible and balanced samples, (N,) bool."""
-        return self.feasible & self.balanced
+        """Feasible and balanced samples that the pelvis can reach from standing, (N,) bool.
+
+        The thesis takes every balanced sample in the box. Some are islands: with
+        the feet flat, the deepest crouches (sitting on the heels, the knee folded
+        past 145 deg) are valid poses, but every path down to them from standing
+        passes poses that break the ankle's limit. Only samples connected to the
+        standing sample through feasible, balanced neighbours count here
+        (:attr:`connected`); :attr:`max_storable_anywhere` shows what the islands
+        would add.
+        """
+        return self.feasible & self.balanced & self.connected
+
+    @property
+    def connected(self) -> np.ndarray:
+        """Samples joined to the standing pose by a chain of feasible, balanced grid neighbours."""
+        return self.steps_from_standing >= 0
+
+    @property
+    def steps_from_standing(self) -> np.ndarray:
+        """Grid steps (26-neighbourhood) from the standing sample through feasible,
+        balanced samples; -1 where there is no such chain. (N,) int."""
+        if getattr(self, "_steps", None) is None:
+            self._steps = _grid_bfs((self.feasible & self.balanced).reshape(self.shape),
+                                    self.standing_index).reshape(-1)  # fmt: skip
+        return self._steps
+
+    @property
+    def standing_index(self) -> int:
+        """Index of the feasible, balanced sample nearest the standing pelvis (top centre).
+
+        (An even grid has no sample exactly at the standing pose, and straight legs
+        cannot reach a pelvis beside it at full height.)"""
+        lo, hi = self.pelvis.min(0), self.pelvis.max(0)
+        standing = np.array([(lo[0] + hi[0]) / 2, hi[1], (lo[2] + hi[2]) / 2])
+        d = np.linalg.norm(self.pelvis - standing, axis=-1)
+        return int(np.argmin(np.where(self.feasible & self.balanced, d, np.inf)))
+
+    def path_from_standing(self, index) -> np.ndarray:
+        """Sample indices of a shortest chain of usable grid neighbours from standing to ``index``.
+
+        The windup's PD follows it (the straight line may cross poses the legs
+        cannot take). Ties go to the neighbour nearest the straight line, so the
+        chain is as direct as the field allows. Empty if ``index`` is not connected.
+        """
+        steps = self.steps_from_standing.reshape(self.shape)
+        cur = np.unravel_index(int(index), self.shape)
+        if steps[cur] < 0:
+            return np.zeros(0, dtype=int)
+        grid_pos = self.pelvis.reshape(self.shape + (3,))
+        a, b = grid_pos[cur], self.pelvis[self.standing_index]
+        path = [cur]
+        offsets = [np.array(o) - 1 for o in np.ndindex(3, 3, 3) if o != (1, 1, 1)]
+        while steps[cur] > 0:
+            best, best_d = None, np.inf
+            for o in offsets:
+                nb = tuple(np.asarray(cur) + o)
+                if any(c < 0 or c >= n for c, n in zip(nb, self.shape)):
+                    continue
+                if steps[nb] != steps[cur] - 1:
+                    continue
+                p = grid_pos[nb]
+                d = np.linalg.norm(np.cross(p - a, b - a)) / max(np.linalg.norm(b - a), 1e-12)
+                if d < best_d - 1e-12:
+                    best, best_d = nb, d
+            cur = best
+            path.append(cur)
+        return np.array([np.ravel_multi_index(c, self.shape) for c in path[::-1]])
+
+    @property
+    def max_storable_anywhere(self) -> float:
+        """Most energy of any feasible, balanced sample, reachable from standing or not, J."""
+        m = self.feasible & self.balanced
+        return float(self.energy[m].max()) if m.any() else 0.0
 
     @property
     def max_storable(self) -> float:
@@ -195,6 +295,7 @@ def energy_field(character, needed_energy=None, grid=(20, 20, 20), epsilon=0.05,
     bal = character_balance(character, pos)
     me = character.muscle_energy(pos)
     return SampleField(
-        tuple(int(v) for v in g), pelvis, me.sum(-1), me, bal["error"], bal["inside"], feasible,
+        tuple(int(v) for v in g), pelvis, me.sum(-1), me, character.utilization(pos),
+        bal["error"], bal["inside"], feasible,
         None if needed_energy is None else float(needed_energy), eps,
     )  # fmt: skip
