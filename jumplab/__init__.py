@@ -17,6 +17,8 @@ module                    thesis         holds
 :mod:`.sampling`          3.6.1          the energy method's sample field
 :mod:`.scene`             3.6.3          ground, boxes, downward ray casts
 :mod:`.tables`            3.1, 3.2       the thesis's tables as DataFrames
+:mod:`.controller`        3.1, 3.6.3     the stage machine and ``simulate``
+:mod:`.trials`            5              every chapter-5 trial, ``run_all``
 ========================  =============  ==========================================
 
 Conventions: SI units (m, s, kg, N, J, rad); y up; the character faces +z;
@@ -27,6 +29,7 @@ from . import (
     balance,
     character,
     control,
+    controller,
     ik,
     kinematics,
     muscles,
@@ -34,9 +37,11 @@ from . import (
     scene,
     skeleton,
     tables,
+    trials,
 )
 from .character import TABLE_5_1, Character, thesis_character
 from .control import PID, pid_series
+from .controller import Animation, JumpResult, JumpSpec, simulate
 from .environment import check_environment
 from .errors import JumpError
 from .kinematics import GRAVITY, ballistic, kinetic_energy, takeoff_velocity, windup_acceleration
@@ -48,6 +53,12 @@ __version__ = "0.1.0"
 
 __all__ = [
     "GRAVITY",
+    "Animation",
+    "JumpResult",
+    "JumpSpec",
+    "controller",
+    "simulate",
+    "trials",
     "Box",
     "Scene",
     "scene",

@@ -14,6 +14,8 @@ they hold when the machine's speed drifts.
 3. The energy method's sample field on a 20^3 grid, vectorized against the same
    computation looped per sample, and its cost at 10^3, 20^3 and 40^3 samples.
 
+4. ``simulate()`` of the default 1.6 m forward jump: median wall time.
+
 Options: ``--quick`` (small sizes, for the test suite), ``--seed N``.
 """
 
@@ -198,6 +200,26 @@ def bench_sample_field(sizes=(10, 20, 40), n_loop=200, out=sys.stdout):
           file=out)  # fmt: skip
 
 
+def bench_simulate(runs=15, out=sys.stdout):
+    """Median wall time of simulate() for the default 1.6 m forward jump (target < 100 ms)."""
+    from .controller import _FIELD_CACHE, JumpSpec, simulate
+
+    ch = thesis_character()
+    spec = JumpSpec(target=(0, 0, 1.6))
+    _FIELD_CACHE.clear()
+    t0 = time.perf_counter()
+    simulate(ch, spec)
+    cold = time.perf_counter() - t0
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        simulate(ch, spec)
+        times.append(time.perf_counter() - t0)
+    print(f"[simulate] 1.6 m forward: median {np.median(times) * 1e3:.1f} ms over {runs} runs "
+          f"(min {min(times) * 1e3:.1f}, max {max(times) * 1e3:.1f}); first call, which also "
+          f"samples the field: {cold * 1e3:.1f} ms (target < 100 ms)", file=out)  # fmt: skip
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m jumplab.bench", description=__doc__.split("\n")[0])
     p.add_argument("--quick", action="store_true", help="small sizes (for tests)")
@@ -208,11 +230,13 @@ def main(argv=None):
         bench_vs_ikpy(n=10, seed=a.seed + 1)
         bench_ccd_convergence(n=500, seed=a.seed + 2)
         bench_sample_field(sizes=(5, 20), n_loop=20)
+        bench_simulate(runs=3)
     else:
         bench_batched_vs_loop(seed=a.seed)
         bench_vs_ikpy(seed=a.seed + 1)
         bench_ccd_convergence(seed=a.seed + 2)
         bench_sample_field()
+        bench_simulate()
     return 0
 
 

@@ -11,4 +11,5 @@ def test_bench_quick_prints_ratios():
     assert "identical results: True" in out
     assert "[ccd] knee" in out
     assert "vectorized vs looped per sample" in out
+    assert "[simulate] 1.6 m forward: median" in out
     assert "ratio ikpy / CCD" in out or "ikpy is not installed" in out
