@@ -38,6 +38,7 @@ from . import (
     skeleton,
     tables,
     trials,
+    viz,
 )
 from .character import TABLE_5_1, Character, thesis_character
 from .control import PID, pid_series
@@ -59,6 +60,7 @@ __all__ = [
     "controller",
     "simulate",
     "trials",
+    "viz",
     "Box",
     "Scene",
     "scene",
