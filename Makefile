@@ -8,7 +8,7 @@ EXTRAS := test,bench
 LAB_FLAGS ?= $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 
 .DEFAULT_GOAL := lab
-.PHONY: lab test lint format bench clean venv
+.PHONY: lab test lint format bench clean venv student reproduce
 
 # Create the virtual environment with $(PYTHON), refusing interpreters older than 3.10.
 $(VPY):
@@ -43,6 +43,14 @@ format: $(STAMP)
 
 bench: $(STAMP)
 	$(VPY) -m jumplab.bench
+
+# Student versions of the notebooks (solutions replaced by stubs) in build/student/.
+student: $(STAMP)
+	$(VPY) -m jumplab.student --src notebooks --out build/student
+
+# Every reproduced table (CSV, Markdown) and figure (PNG), without Jupyter.
+reproduce: $(STAMP)
+	$(VPY) -m jumplab reproduce --out build/reproduce
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis .ruff_cache tests/browser/screenshots
