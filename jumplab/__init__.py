@@ -28,6 +28,7 @@ gravity defaults to the thesis's (0, -10, 0) m/s^2.
 from . import (
     balance,
     character,
+    checks,
     control,
     controller,
     ik,
@@ -39,6 +40,7 @@ from . import (
     tables,
     trials,
     viz,
+    widgets,
 )
 from .character import TABLE_5_1, Character, thesis_character
 from .control import PID, pid_series
@@ -61,6 +63,8 @@ __all__ = [
     "simulate",
     "trials",
     "viz",
+    "widgets",
+    "checks",
     "Box",
     "Scene",
     "scene",

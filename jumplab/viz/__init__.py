@@ -22,7 +22,7 @@ _PLOTS = {
 
 
 def __getattr__(name):
-    if name in ("three", "plots"):
+    if name in ("three", "plots", "diagrams"):
         return importlib.import_module(f".{name}", __name__)
     if name in _THREE:
         return getattr(importlib.import_module(".three", __name__), name)
@@ -32,4 +32,4 @@ def __getattr__(name):
 
 
 def __dir__():
-    return sorted(set(globals()) | _THREE | _PLOTS | {"three", "plots"})
+    return sorted(set(globals()) | _THREE | _PLOTS | {"three", "plots", "diagrams"})
