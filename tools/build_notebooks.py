@@ -15,6 +15,7 @@ are deterministic.
 from __future__ import annotations
 
 import importlib.util
+import subprocess
 import sys
 import textwrap
 import time
@@ -57,7 +58,13 @@ def build(path: Path) -> float:
     dt = time.perf_counter() - t0
     for cell in nb.cells:  # no execution timestamps in the committed file
         cell.get("metadata", {}).pop("execution", None)
-    nbformat.write(nb, OUT / f"{path.stem}.ipynb")
+    target = OUT / f"{path.stem}.ipynb"
+    nbformat.write(nb, target)
+    # the project's lint and format rules cover notebooks too; formatting after the
+    # run changes only white space in code cells, never an output
+    ruff = Path(sys.executable).with_name("ruff")
+    subprocess.run([str(ruff), "format", "-q", str(target)], check=True)
+    subprocess.run([str(ruff), "check", "-q", str(target)], check=True)
     return dt
 
 

@@ -21,7 +21,6 @@ CELLS = [
     import ipywidgets as w
     import matplotlib.pyplot as plt
     import numpy as np
-    import pandas as pd
 
     from jumplab import tables
     """),
