@@ -19,6 +19,7 @@ CELLS = [
     jl.check_environment()
     """),
     code("""
+    %matplotlib inline
     import ipywidgets as w
     import matplotlib.pyplot as plt
     import numpy as np

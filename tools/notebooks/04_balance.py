@@ -18,6 +18,7 @@ CELLS = [
     jl.check_environment()
     """),
     code("""
+    %matplotlib inline
     import ipywidgets as w
     import matplotlib.pyplot as plt
     import numpy as np
