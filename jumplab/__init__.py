@@ -19,6 +19,7 @@ module                    thesis         holds
 :mod:`.tables`            3.1, 3.2       the thesis's tables as DataFrames
 :mod:`.controller`        3.1, 3.6.3     the stage machine and ``simulate``
 :mod:`.trials`            5              every chapter-5 trial, ``run_all``
+:mod:`.torque`            3.5            the torque method: as written, diagnosed, corrected
 ========================  =============  ==========================================
 
 Conventions: SI units (m, s, kg, N, J, rad); y up; the character faces +z;
@@ -38,6 +39,7 @@ from . import (
     scene,
     skeleton,
     tables,
+    torque,
     trials,
     viz,
     widgets,
@@ -62,6 +64,7 @@ __all__ = [
     "controller",
     "simulate",
     "trials",
+    "torque",
     "viz",
     "widgets",
     "checks",

@@ -36,6 +36,15 @@ each stage ... and ending control when it no longer has an appropriate response"
 The take-off point of the flight is the midpoint of the planted soles, which is
 ``spec.start``: the path estimate is for that point, and so the landing point
 (midpoint of the soles at contact) is where the path estimate aimed.
+
+**Torque methods** (``JumpSpec(method=...)``, :mod:`jumplab.torque`). Stages 2-4
+change, the rest is shared: ``"torque_thesis"`` samples the thesis's 3.5.2
+acceleration and accepts ``|a_des|^2 - a_des . a_calc <= eps |a_des|^2``, the
+windup PD runs until the current pose passes that test, and the thrust turns each
+leg joint with ``a_theta = tau / m`` (3.5.3); ``"torque"`` (corrected) uses the
+J^T map of the joint torques to the feet, with gravity, and thrusts the pelvis
+with that acceleration, feet planted. Both fly with v0 like the energy method and
+report the speed their thrust really reached.
 """
 
 from __future__ import annotations
@@ -52,6 +61,14 @@ from .kinematics import GRAVITY, kinetic_energy, takeoff_velocity, windup_accele
 from .rotations import euler_to_matrix, matrix_to_euler
 from .sampling import SampleField, energy_field, solve_legs_analytic
 from .scene import Scene
+from .torque import (
+    METHODS,
+    TORQUE_MODELS,
+    TorqueField,
+    pose_acceleration,
+    thesis_thrust_step,
+    torque_field,
+)
 
 __all__ = ["JumpSpec", "Animation", "JumpResult", "simulate", "STAGES"]
 
@@ -104,6 +121,14 @@ class JumpSpec:
         Bound on held frames per thrust frame before the exact solution is used.
     max_windup_frames, max_air_time : int, float
         Bounds that keep a bad set-up from looping forever.
+    method : {"energy", "torque_thesis", "torque"}
+        Which windup/thrust to run: the energy method (3.6, default), the torque
+        method exactly as 3.5 describes it, or the corrected torque method (joint
+        torques mapped through the leg Jacobian, gravity included); see
+        :mod:`jumplab.torque`.
+    torque_model : {"energy", "thesis"}
+        Joint torque of a muscle for ``method="torque"``: ``-dE/dtheta`` (default,
+        consistent with the springs' energy) or the thesis's ``r_anchor k s``.
     """
 
     target: tuple
@@ -125,8 +150,16 @@ class JumpSpec:
     max_held_frames: int = 20
     max_windup_frames: int = 600
     max_air_time: float = 60.0
+    method: str = "energy"
+    torque_model: str = "energy"
 
     def __post_init__(self):
+        if self.method not in METHODS:
+            raise JumpError(f"method must be one of {list(METHODS)}, got {self.method!r}")
+        if self.torque_model not in TORQUE_MODELS:
+            raise JumpError(
+                f"torque_model must be one of {list(TORQUE_MODELS)}, got {self.torque_model!r}"
+            )
         for name in ("target", "start", "gravity"):
             v = as_vector(name, getattr(self, name))
             if v.shape != (3,):
@@ -244,7 +277,7 @@ class JumpResult:
     animation: Animation
     takeoff_velocity: np.ndarray
     needed_energy: float
-    sample_field: SampleField | None = None
+    sample_field: SampleField | TorqueField | None = None
     landing_point: np.ndarray | None = None
     landing_surface: int | None = None
     thrust_velocity: np.ndarray | None = None
@@ -401,6 +434,140 @@ def _field(character, grid, epsilon):
     return _FIELD_CACHE[key]
 
 
+_TORQUE_FIELD_CACHE: dict = {}
+
+
+def _torque_options(spec):
+    return {} if spec.method == "torque_thesis" else {"torque_model": spec.torque_model}
+
+
+def _torque_field(character, spec):
+    """The torque methods' sample field, cached like :func:`_field` (it does not depend on
+    the target; the thesis's dp/dt readings and gravity are part of the key)."""
+    key = (character, np.asarray(spec.grid).tobytes(), float(spec.epsilon), spec.method,
+           spec.torque_model, spec.gravity, spec.t_windup, spec.dt)  # fmt: skip
+    if key not in _TORQUE_FIELD_CACHE:
+        if len(_TORQUE_FIELD_CACHE) >= 8:
+            _TORQUE_FIELD_CACHE.pop(next(iter(_TORQUE_FIELD_CACHE)))
+        _TORQUE_FIELD_CACHE[key] = torque_field(
+            character, spec.method, spec.grid, spec.epsilon, gravity=spec.gravity,
+            t_windup=spec.t_windup, dt=spec.dt, **_torque_options(spec))  # fmt: skip
+    return _TORQUE_FIELD_CACHE[key]
+
+
+def _torque_pose_acceleration(character, spec, pos, euler):
+    """``a_calc`` (3,) of one pose for the spec's torque method."""
+    return pose_acceleration(
+        character,
+        spec.method,
+        pos[None],
+        euler[None],
+        gravity=spec.gravity,
+        t_windup=spec.t_windup,
+        dt=spec.dt,
+        **_torque_options(spec),
+    )[0]
+
+
+def _torque_infeasible_reason(character, field_, spec, a):
+    """Plain words for a torque field without candidates, with the spring scale that would do."""
+    norm = float(np.linalg.norm(a))
+    need = (1 - spec.epsilon) * norm
+    best = field_.best_projection
+    ahat = a / norm
+    acc = field_.acceleration[field_.usable]
+    if spec.method == "torque":
+        g = np.array(spec.gravity)
+        push = (acc - g) @ ahat  # the legs' share scales with k; gravity's does not
+        lift = need - float(g @ ahat)
+        how = ("the legs' joint torques, mapped through the leg Jacobians to the ground (J^T, "
+               "gravity included),")  # fmt: skip
+    else:
+        push, lift = acc @ ahat, need
+        how = "the thesis's muscle terms (3.5.2, no gravity)"
+    ok = push > 0
+    scale = float(np.min(lift / push[ok])) if ok.any() else float("inf")
+    return (
+        f"The jump needs a_des = {np.round(a, 2).tolist()} m/s^2 (|a_des| = {norm:.2f}; the test "
+        f"|a_des|^2 - a_des . a_calc <= {spec.epsilon:g} |a_des|^2 asks for a_calc . a_hat_des >= "
+        f"{need:.2f} m/s^2), but with the feet planted and balanced {how} accelerate the centre "
+        f"of mass by at most {best:.2f} m/s^2 along a_des. Springs {scale:.3f} times as stiff "
+        f"(k = {np.round(scale * character.k).astype(int).tolist()} N/m), a longer windup, a "
+        f"longer air time or a nearer target would do it."
+    )
+
+
+def _thrust_planted(character, spec, legs, pelvis, euler, t, rec, centre, prev_bal, a):
+    """Stage 4 with the feet planted (3.6.3): explicit Euler on the pelvis.
+
+    The energy method accelerates by the constant ``a``; the corrected torque method
+    by the pose's own ``(F_l + F_r) / m + g``. Returns (v, pelvis, euler, t, frames,
+    take-off reason), or a failure reason (str).
+    """
+    skel = character.skeleton
+    dt = spec.dt
+    v = np.zeros(3)
+    thrust_frames = 0
+    while True:
+        pos, _ = skel.forward_kinematics(pelvis, euler)
+        if _leg_muscle_utilization(character, pos) < spec.takeoff_utilization:
+            reason = "legs extended"
+            break
+        acc = a if spec.method == "energy" else _torque_pose_acceleration(character, spec, pos,
+                                                                           euler)  # fmt: skip
+        v_next = v + acc * dt
+        p_next, e_next, ok = _feasible_step(legs, pelvis, v_next * dt, euler, keep="vertical",
+                                            hold=True)  # fmt: skip
+        if not ok:
+            reason = "legs at full reach"
+            break
+        v_next = (p_next - pelvis) / dt  # what the pelvis really did this frame
+        pos_next, _ = skel.forward_kinematics(p_next, e_next)
+        e_next, prev_bal = _rebalance(character, p_next, e_next, pos_next, centre, prev_bal, spec)
+        v, pelvis, euler = v_next, p_next, e_next
+        t += dt
+        thrust_frames += 1
+        rec.add(t, pelvis, euler, "thrust")
+        if spec.method == "torque" and v[1] <= 0:
+            return (
+                f"thrust: the legs' push fell below the body's weight before they extended "
+                f"(a = {np.round(acc, 2).tolist()} m/s^2 after {thrust_frames} frames)."
+            )
+        if thrust_frames > 10 * int(np.ceil(spec.t_windup / dt)) + 100:
+            return "thrust: the legs never extended."
+    return v, pelvis, euler, t, thrust_frames, reason
+
+
+def _thrust_torque_thesis(character, spec, pelvis, euler, t, rec):
+    """Stage 4 of the torque method as 3.5.3 has it: ``a_theta = tau / m``, explicit Euler on
+    every leg joint's angular velocity and angle, airborne at full extension
+    (:func:`jumplab.torque.thesis_thrust_step`). Nothing keeps the feet planted."""
+    skel = character.skeleton
+    dt = spec.dt
+    omega = np.zeros(len(character.muscles))
+    v = np.zeros(3)
+    frames = 0
+    while True:
+        pos, _ = skel.forward_kinematics(pelvis, euler)
+        util = _leg_muscle_utilization(character, pos)
+        if util < spec.takeoff_utilization:
+            return v, pelvis, euler, t, frames, "legs extended"
+        new_pelvis, new_euler, omega = thesis_thrust_step(character, pelvis, euler, omega, dt)
+        if np.array_equal(new_euler, euler):
+            return (
+                f"thrust: every leg joint is at a limit or without torque while the legs are "
+                f"still bent (utilization {util:.2f} >= {spec.takeoff_utilization:g})."
+            )
+        v = (new_pelvis - pelvis) / dt
+        pelvis, euler = new_pelvis, new_euler
+        t += dt
+        frames += 1
+        rec.add(t, pelvis, euler, "thrust")
+        if frames > 10 * int(np.ceil(spec.t_windup / dt)) + 100:
+            return (f"thrust: after {frames} frames of a_theta = tau / m the legs are still bent "
+                    f"(utilization {util:.2f}).")  # fmt: skip
+
+
 def _check_scene(spec, scene, character):
     if scene.contains(np.array(spec.target) + [0, 1e-9, 0]):
         raise JumpError(f"target {spec.target} lies inside a box of the scene; aim on a surface")
@@ -413,7 +580,8 @@ def _check_scene(spec, scene, character):
 
 
 def simulate(character, spec: JumpSpec, scene: Scene | None = None) -> JumpResult:
-    """Simulate the energy-method jump from ``spec.start`` to ``spec.target`` (thesis 3.6).
+    """Simulate the jump from ``spec.start`` to ``spec.target`` (thesis 3.6; 3.5 for the
+    torque methods, ``spec.method``).
 
     Parameters
     ----------
@@ -464,24 +632,62 @@ def simulate(character, spec: JumpSpec, scene: Scene | None = None) -> JumpResul
         return JumpResult(status, reason, spec, rec.animation(), v0, e_k, diagnostics=diag, **kw)
 
     # stage 2: the sample field (relative to the start: the box moves with the feet)
-    field_ = replace(_field(character, spec.grid, spec.epsilon), needed_energy=e_k)
-    field_.pelvis = field_.pelvis + start
-    # the thesis's "forced degree of bend": a candidate must be bent enough for a thrust
-    cand = field_.candidates & (field_.utilization.max(-1) >= spec.min_windup_utilization)
-    diag["max_storable_energy"] = field_.max_storable
-    if not cand.any():
-        per_kg = 0.5 * float(np.dot(v0, v0))
-        return result(
-            "infeasible",
-            f"The jump needs {e_k:.1f} J of kinetic energy (1/2 x {m:.1f} kg x "
-            f"{np.linalg.norm(v0):.2f}^2 m^2/s^2), but while balanced with its feet planted the "
-            f"character's muscles can store at most {field_.max_storable:.1f} J "
-            f"(epsilon = {spec.epsilon:g} allows {100 * spec.epsilon:.0f} % less). A character "
-            f"of this strength could make this jump weighing at most "
-            f"{field_.max_storable / ((1 - spec.epsilon) * per_kg):.1f} kg, or with stronger "
-            f"springs, a longer air time, or a nearer target.",
-            sample_field=field_,
-        )
+    if spec.method == "energy":
+        field_ = replace(_field(character, spec.grid, spec.epsilon), needed_energy=e_k)
+        field_.pelvis = field_.pelvis + start
+        # the thesis's "forced degree of bend": a candidate must be bent enough for a thrust
+        cand = field_.candidates & (field_.utilization.max(-1) >= spec.min_windup_utilization)
+        diag["max_storable_energy"] = field_.max_storable
+        if not cand.any():
+            per_kg = 0.5 * float(np.dot(v0, v0))
+            return result(
+                "infeasible",
+                f"The jump needs {e_k:.1f} J of kinetic energy (1/2 x {m:.1f} kg x "
+                f"{np.linalg.norm(v0):.2f}^2 m^2/s^2), but while balanced with its feet planted "
+                f"the character's muscles can store at most {field_.max_storable:.1f} J "
+                f"(epsilon = {spec.epsilon:g} allows {100 * spec.epsilon:.0f} % less). A character "
+                f"of this strength could make this jump weighing at most "
+                f"{field_.max_storable / ((1 - spec.epsilon) * per_kg):.1f} kg, or with stronger "
+                f"springs, a longer air time, or a nearer target.",
+                sample_field=field_,
+            )
+        geometry = field_
+        need = (1 - spec.epsilon) * e_k
+
+        def windup_done(pos, euler):
+            stored = float(character.muscle_energy(pos).sum())
+            return (
+                stored >= need
+                and _leg_muscle_utilization(character, pos) >= spec.min_windup_utilization
+            ), stored
+
+        def windup_shortfall(stored):
+            return f"the pose stores {stored:.1f} J of the {need:.1f} J needed."
+    else:
+        field_ = _torque_field(character, spec).with_desired(a)
+        geometry = replace(field_.geometry, needed_energy=e_k)
+        geometry.pelvis = geometry.pelvis + start
+        field_.geometry = geometry
+        cand = field_.candidates & (field_.utilization.max(-1) >= spec.min_windup_utilization)
+        diag["max_storable_energy"] = geometry.max_storable
+        diag["best_acceleration_projection"] = field_.best_projection
+        if not cand.any():
+            return result("infeasible", _torque_infeasible_reason(character, field_, spec, a),
+                          sample_field=field_)  # fmt: skip
+        a_tol = spec.epsilon * float(np.dot(a, a))
+
+        def windup_done(pos, euler):
+            a_now = _torque_pose_acceleration(character, spec, pos, euler)
+            err = float(np.dot(a, a) - np.dot(a, a_now))
+            return (
+                err <= a_tol
+                and _leg_muscle_utilization(character, pos) >= spec.min_windup_utilization
+            ), a_now
+
+        def windup_shortfall(a_now):
+            return (f"the pose gives a_calc . a_hat_des = {np.dot(a_now, a) / np.linalg.norm(a):.2f}"
+                    f" m/s^2 of the {(1 - spec.epsilon) * np.linalg.norm(a):.2f} m/s^2 needed.")  # fmt: skip
+
     c = np.flatnonzero(cand)
     chosen = int(c[np.argmin(np.linalg.norm(field_.balance_error[c], axis=-1))])
     goal = field_.pelvis[chosen]
@@ -494,17 +700,16 @@ def simulate(character, spec: JumpSpec, scene: Scene | None = None) -> JumpResul
     # chain of usable samples (the straight line may cross poses the legs cannot
     # take); the derivative acts on the pelvis's motion, so switching to the next
     # waypoint gives no kick.
-    route = field_.pelvis[field_.path_from_standing(chosen)]
+    route = geometry.pelvis[geometry.path_from_standing(chosen)]
     diag["windup_route_samples"] = len(route)
     pelvis = root0.copy()
     prev_pelvis = pelvis.copy()
     prev_bal = np.zeros(2)
     t = 0.0
-    need = (1 - spec.epsilon) * e_k
-    spacing = float(np.min([np.ptp(field_.pelvis[:, i]) / (n - 1) for i, n in
-                            enumerate(field_.shape)]))  # fmt: skip
+    spacing = float(np.min([np.ptp(geometry.pelvis[:, i]) / (n - 1) for i, n in
+                            enumerate(geometry.shape)]))  # fmt: skip
     w = 0
-    stored = 0.0
+    reached = None
     for _frame in range(spec.max_windup_frames):
         while w < len(route) - 1 and np.linalg.norm(route[w] - pelvis) < spacing:
             w += 1
@@ -522,47 +727,37 @@ def simulate(character, spec: JumpSpec, scene: Scene | None = None) -> JumpResul
         t += dt
         rec.add(t, pelvis, euler, "windup")
         pos, _ = skel.forward_kinematics(pelvis, euler)
-        stored = float(character.muscle_energy(pos).sum())
-        if (
-            stored >= need
-            and _leg_muscle_utilization(character, pos) >= spec.min_windup_utilization
-        ):
+        done, reached = windup_done(pos, euler)
+        if done:
             break
     else:
-        return result("failed", f"windup: after {spec.max_windup_frames} frames the pose stores "
-                      f"{stored:.1f} J of the {need:.1f} J needed.", sample_field=field_)  # fmt: skip
+        return result("failed", f"windup: after {spec.max_windup_frames} frames "
+                      + windup_shortfall(reached), sample_field=field_)  # fmt: skip
     diag["windup_frames"] = len(rec.t) - 1
-    diag["windup_energy"] = stored
+    if spec.method == "energy":
+        diag["windup_energy"] = reached
+    else:
+        diag["windup_energy"] = float(character.muscle_energy(pos).sum())
+        diag["windup_acceleration"] = reached
     diag["windup_depth"] = float(root0[1] - pelvis[1])
 
     # stage 4: thrust
-    v = np.zeros(3)
-    thrust_frames = 0
-    while True:
-        pos, _ = skel.forward_kinematics(pelvis, euler)
-        if _leg_muscle_utilization(character, pos) < spec.takeoff_utilization:
-            diag["takeoff_reason"] = "legs extended"
-            break
-        v_next = v + a * dt
-        p_next, e_next, ok = _feasible_step(legs, pelvis, v_next * dt, euler, keep="vertical",
-                                            hold=True)  # fmt: skip
-        if not ok:
-            diag["takeoff_reason"] = "legs at full reach"
-            break
-        v_next = (p_next - pelvis) / dt  # what the pelvis really did this frame
-        pos_next, _ = skel.forward_kinematics(p_next, e_next)
-        e_next, prev_bal = _rebalance(character, p_next, e_next, pos_next, centre, prev_bal, spec)
-        v, pelvis, euler = v_next, p_next, e_next
-        t += dt
-        thrust_frames += 1
-        rec.add(t, pelvis, euler, "thrust")
-        if thrust_frames > 10 * int(np.ceil(spec.t_windup / dt)) + 100:
-            return result("failed", "thrust: the legs never extended.", sample_field=field_)
+    if spec.method == "torque_thesis":
+        out = _thrust_torque_thesis(character, spec, pelvis, euler, t, rec)
+    else:
+        out = _thrust_planted(character, spec, legs, pelvis, euler, t, rec, centre, prev_bal, a)
+    if isinstance(out, str):
+        return result("failed", out, sample_field=field_)
+    v, pelvis, euler, t, thrust_frames, diag["takeoff_reason"] = out
     diag["thrust_frames"] = thrust_frames
     diag["held_frames"] = legs.held
     diag["ik_fallbacks"] = legs.fallbacks
     diag["takeoff_time"] = t
     diag["thrust_speed"] = float(np.linalg.norm(v))
+    if spec.method != "energy":
+        feet_ix = [ix[n] for n in _FOOT_POINTS]
+        pos_end, _ = skel.forward_kinematics(pelvis, euler)
+        diag["foot_slide"] = float(np.linalg.norm(pos_end[feet_ix] - pos0[feet_ix], axis=-1).max())
 
     # stage 5 and 6: in air, a rigid translation along the parabola; landing detection
     pos_to, _ = skel.forward_kinematics(pelvis, euler)
@@ -625,4 +820,9 @@ def simulate(character, spec: JumpSpec, scene: Scene | None = None) -> JumpResul
         sample_field=field_, thrust_velocity=v, landing_point=landing,
         landing_surface=int(surface_ids[first]),
     )  # fmt: skip
+    if spec.method != "energy":
+        res.reason += (
+            f" The thrust reached {np.linalg.norm(v):.2f} m/s of the path estimate's "
+            f"{np.linalg.norm(v0):.2f} m/s; as in 3.6.3 the flight uses v0."
+        )
     return res

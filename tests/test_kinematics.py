@@ -53,14 +53,17 @@ def test_vectorized_over_times_equals_scalar_calls(t, tw):
 
 
 @settings(max_examples=50)
-@given(x0=vec, v0=vec, t=st.lists(st.floats(0, 3), min_size=3, max_size=30, unique=True))
-def test_ballistic_is_a_parabola_under_gravity(x0, v0, t):
-    ts = np.sort(np.array(t))
+@given(x0=vec, v0=vec, duration=st.floats(0.1, 5.0), n=st.integers(3, 60))
+def test_ballistic_is_a_parabola_under_gravity(x0, v0, duration, n):
+    ts = np.linspace(0.0, duration, n)
+    dt = ts[1] - ts[0]
     pos, vel = jl.ballistic(x0, v0, ts)
-    # position is quadratic in t with second derivative g in every component
-    for k in range(3):
-        coef = np.polyfit(ts, pos[:, k], 2)
-        assert 2 * coef[0] == pytest.approx(jl.GRAVITY[k], abs=1e-6)
+    # constant second differences g dt^2 in every component: a parabola under g
+    d2 = pos[2:] - 2 * pos[1:-1] + pos[:-2]
+    scale = 1 + np.abs(pos).max()
+    np.testing.assert_allclose(
+        d2, np.broadcast_to(jl.GRAVITY * dt * dt, d2.shape), atol=1e-11 * scale
+    )
     np.testing.assert_allclose(vel, np.asarray(v0) + np.outer(ts, jl.GRAVITY), atol=1e-9)
 
 
