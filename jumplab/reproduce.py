@@ -8,8 +8,9 @@ Writes to ``--out DIR``:
 * ``muscle_force.{csv,md}`` - the chapter-5 plausibility chain, thesis and unrounded;
 * ``trials.{csv,md}`` - every chapter-5 trial simulated (:func:`jumplab.trials.run_all`);
 * ``claims.{csv,md}`` - thesis claims beside what jumplab measures;
-* figures as PNG: ``figure_3_5_field.png``, ``strips_table_5_*.png``,
-  ``figure_5_1_composite.png``, ``time_curves_forward_1.6.png``.
+* figures as PNG: ``figure_3_4_torque_field.png``, ``figure_3_5_field.png``,
+  ``strips_table_5_*.png`` (and the complex scene's), ``figure_5_1_composite.png``,
+  ``time_curves_forward_1.6.png``.
 """
 
 from __future__ import annotations
@@ -131,18 +132,25 @@ def write_figures(out) -> list[Path]:
         written.append(path)
 
     results = {n: simulate(*t) for n, t in trials.TRIALS.items()}
+    scenes = {n: t.scene for n, t in trials.TRIALS.items()}
     fwd = results["forward 1.6 m (global k)"]
-    ax = plots.field_scatter(fwd.sample_field)
-    save(ax.figure, "figure_3_5_field.png")
+    save(plots.field_scatter(fwd.sample_field).figure, "figure_3_5_field.png")
     for table in sorted({trials.INFO[n]["table"] for n in results}):
         chosen = {n: r for n, r in results.items() if trials.INFO[n]["table"] == table}
-        fig = plots.strip_grid(chosen)
-        fig = fig if hasattr(fig, "savefig") else fig.figure
+        fig = plots.strip_grid(chosen, scenes={n: scenes[n] for n in chosen})
         save(fig, f"strips_table_{table.replace('Fig. ', 'figure_').replace('.', '_')}.png")
-    comp = plots.composite(results["complex scene (Figure 5.1)"])
-    save(comp if hasattr(comp, "savefig") else comp.figure, "figure_5_1_composite.png")
-    tc = plots.time_curves(fwd)
-    save(tc if hasattr(tc, "savefig") else tc.figure, "time_curves_forward_1.6.png")
+    name = "complex scene (Figure 5.1)"
+    save(plots.composite(results[name], scene=scenes[name], trails=True),
+         "figure_5_1_composite.png")  # fmt: skip
+    save(plots.time_curves(fwd), "time_curves_forward_1.6.png")
+    try:
+        from . import torque
+
+        field = torque.torque_field(character.thesis_character(), method="torque_thesis")
+        ax = plots.field_scatter(field.geometry, color="acceleration", values=field.acceleration)
+        save(ax.figure, "figure_3_4_torque_field.png")
+    except ImportError:  # pragma: no cover - the torque module ships with jumplab
+        pass
     return written
 
 
