@@ -15,6 +15,7 @@ they hold when the machine's speed drifts.
    computation looped per sample, and its cost at 10^3, 20^3 and 40^3 samples.
 
 4. ``simulate()`` of the default 1.6 m forward jump: median wall time.
+5. Every course notebook executed in a fresh kernel: time per notebook and in all.
 
 Options: ``--quick`` (small sizes, for the test suite), ``--seed N``.
 """
@@ -220,6 +221,35 @@ def bench_simulate(runs=15, out=sys.stdout):
           f"samples the field: {cold * 1e3:.1f} ms (target < 100 ms)", file=out)  # fmt: skip
 
 
+def bench_notebooks(out=sys.stdout):
+    """Execute every course notebook top to bottom in a fresh kernel; print the times."""
+    from pathlib import Path
+
+    try:
+        import nbformat
+        from nbclient import NotebookClient
+    except ImportError:  # pragma: no cover - part of the lab extra
+        print("[notebooks] nbclient is not installed; skipped", file=out)
+        return None
+    folder = Path(__file__).resolve().parents[1] / "notebooks"
+    paths = sorted(folder.glob("[0-9][0-9]_*.ipynb"))
+    if not paths:
+        print(f"[notebooks] no notebooks under {folder}; skipped", file=out)
+        return None
+    total = 0.0
+    for path in paths:
+        nb = nbformat.read(path, as_version=4)
+        t0 = time.perf_counter()
+        NotebookClient(nb, timeout=600, kernel_name="python3",
+                       resources={"metadata": {"path": str(folder)}}).execute()  # fmt: skip
+        dt = time.perf_counter() - t0
+        total += dt
+        print(f"[notebooks] {path.name}: {dt:.1f} s", file=out)
+    print(f"[notebooks] all {len(paths)} notebooks: {total:.1f} s (target < 120 s, each < 20 s)",
+          file=out)  # fmt: skip
+    return total
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m jumplab.bench", description=__doc__.split("\n")[0])
     p.add_argument("--quick", action="store_true", help="small sizes (for tests)")
@@ -237,6 +267,7 @@ def main(argv=None):
         bench_ccd_convergence(seed=a.seed + 2)
         bench_sample_field()
         bench_simulate()
+        bench_notebooks()
     return 0
 
 

@@ -34,6 +34,10 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 SCREENSHOTS = Path(__file__).resolve().parent / "screenshots"
+#: Notebooks that browser tests generate at test time live here (under the served root,
+#: git-ignored by a ``.gitignore`` of ``*`` written with them, never collected by nbval).
+WORK_DIR = Path(__file__).resolve().parent / "_work"
+collect_ignore_glob = ["_work/*"]
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = [
     "--no-sandbox",
@@ -304,6 +308,20 @@ def dismiss_kernel_dialog(page, timeout_ms: int = 5_000) -> None:
     else:
         page.keyboard.press("Enter")
     dialog.wait_for(state="hidden", timeout=timeout_ms * 2)
+
+
+@pytest.fixture
+def work_dir() -> Iterator[Path]:
+    """:data:`WORK_DIR`, with a ``.gitignore`` of ``*``; notebooks written there by the test
+    (and their checkpoints) are deleted afterwards, even on failure."""
+    WORK_DIR.mkdir(exist_ok=True)
+    (WORK_DIR / ".gitignore").write_text("*\n")
+    try:
+        yield WORK_DIR
+    finally:
+        for nb in WORK_DIR.glob("*.ipynb"):
+            nb.unlink(missing_ok=True)
+        shutil.rmtree(WORK_DIR / ".ipynb_checkpoints", ignore_errors=True)
 
 
 class Lab:

@@ -1,0 +1,240 @@
+"""The pythreejs view (jumplab.viz.three) without a browser: structure, clip, payload."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pytest
+
+import jumplab as jl
+
+three = pytest.importorskip("jumplab.viz.three")
+p3 = pytest.importorskip("pythreejs")
+
+
+@pytest.fixture(scope="module")
+def ch():
+    return jl.thesis_character()
+
+
+@pytest.fixture(scope="module")
+def landed(ch):
+    res = jl.simulate(ch, jl.JumpSpec(target=(0, 0, 1.6)))
+    assert res.status == "landed"
+    return res
+
+
+@pytest.fixture(scope="module")
+def infeasible(ch):
+    res = jl.simulate(ch, jl.JumpSpec(target=(0, 0, 5.0)))
+    assert res.status == "infeasible"
+    return res
+
+
+def _all_nodes(obj):
+    yield obj
+    for c in obj.children:
+        yield from _all_nodes(c)
+
+
+def test_viz_package_exports_three_api():
+    for name in ("show", "compare", "limit_editor", "Viewer"):
+        assert getattr(jl.viz, name) is getattr(three, name)
+
+
+def test_show_builds_hierarchy_and_clip(landed, ch):
+    box = jl.viz.show(landed)
+    v = box.viewer
+    an = landed.animation
+    assert isinstance(v.renderer, p3.Renderer)
+    assert isinstance(v.renderer.controls[0], p3.OrbitControls)
+    # joint hierarchy mirrors the tree: every non-leaf joint is a node under its parent
+    skel = ch.skeleton
+    nodes = v.nodes[0]
+    non_leaf = {0} | {int(p) for p in skel.parents[1:]}
+    assert set(nodes) == non_leaf
+    for j, node in nodes.items():
+        assert node.name == skel.names[j]
+        if j:
+            assert node in nodes[int(skel.parents[j])].children
+            np.testing.assert_allclose(node.position, skel.offsets[j])
+    np.testing.assert_allclose(nodes[0].position, an.positions[0, 0])
+    meshes = [o for n in nodes.values() for o in n.children if isinstance(o, p3.Mesh)]
+    assert len(meshes) == 9  # pelvis, torso, head, 2 x (thigh, shank, foot)
+    # bone boxes are r wide
+    r = ch.bone_width
+    thigh = [m for m in nodes[skel.index["hip_l"]].children if isinstance(m, p3.Mesh)]
+    assert thigh and np.allclose(thigh[0].scale, [r, 0.42, r])
+
+    # one quaternion track per animated joint: times = an.times, values = an.rotations
+    assert isinstance(v.clip, p3.AnimationClip)
+    assert isinstance(v.action, p3.AnimationAction) and v.action.clip is v.clip
+    assert v.action.mixer is v.mixer
+    quats = {t.name: t for t in v.clip.tracks if isinstance(t, p3.QuaternionKeyframeTrack)}
+    assert set(quats) == {f"{nodes[j].name}.quaternion" for j in nodes}
+    for j, node in nodes.items():
+        tr = quats[f"{node.name}.quaternion"]
+        assert tr.times.dtype == np.float32 and tr.values.dtype == np.float32
+        np.testing.assert_array_equal(tr.times, an.times.astype(np.float32))
+        np.testing.assert_array_equal(tr.values, an.rotations[:, j].astype(np.float32))
+    pos = [t for t in v.clip.tracks if t.name == "pelvis.position"]
+    assert len(pos) == 1 and isinstance(pos[0], p3.VectorKeyframeTrack)
+    np.testing.assert_array_equal(pos[0].values, an.positions[:, 0].astype(np.float32))
+    # every track binds to a node under the mixer's root
+    names = {o.name for o in _all_nodes(v.anim_root)}
+    assert {t.name.rsplit(".", 1)[0] for t in v.clip.tracks} <= names
+    assert v.time_slider.max == pytest.approx(an.times[-1])
+    assert "landed" in v.status.value
+
+
+def test_toggles_change_visibility(landed):
+    v = jl.viz.show(landed).viewer
+    for key in three.LAYERS:
+        groups = v._layer_groups[key]
+        assert groups, key
+        assert not any(g.visible for g in groups)
+        v.toggles[key].value = True
+        assert all(g.visible for g in groups), key
+        v.toggles[key].value = False
+        assert not any(g.visible for g in groups), key
+    # ghosts: the interval picks one of the two ghost sets
+    v.set_layer("ghosts", True)
+    assert v._ghost_groups[0.5].visible and not v._ghost_groups[0.2].visible
+    v.ghost_interval.value = 0.2
+    assert v._ghost_groups[0.2].visible and not v._ghost_groups[0.5].visible
+    # the trail legend is shown with the trails
+    assert v.legend.layout.display == "none"
+    v.set_layer("trails", True)
+    assert v.legend.layout.display == "block"
+    assert "knee_l" in v.legend.value
+
+
+def test_playback_controls_only_touch_the_action(landed):
+    v = jl.viz.show(landed).viewer
+    v.speed_slider.value = 0.5
+    assert v.action.timeScale == 0.5
+    v.loop_toggle.value = False
+    assert v.action.loop == "LoopOnce"
+    v.loop_toggle.value = True
+    assert v.action.loop == "LoopRepeat"
+    v.time_slider.value = 0.5
+    assert v.action.time == pytest.approx(0.5)
+    v.play_button.click()
+    v.pause_button.click()
+    v.stop_button.click()
+    for cam in three.CAMERAS:
+        v.camera_buttons.value = cam
+        assert v.renderer.camera is v.cameras[cam]
+    with pytest.raises(jl.JumpError):
+        v.set_speed(5)
+    with pytest.raises(jl.JumpError):
+        v.set_layer("nope")
+
+
+def test_payload_and_build_time(landed):
+    three.show(landed)  # warm up
+    t0 = time.perf_counter()
+    v = three.show(landed).viewer
+    build = time.perf_counter() - t0
+    size = v.payload_bytes()
+    print(f"\nbuild {build * 1e3:.0f} ms, payload {size / 1e3:.0f} kB")
+    assert size < 1_000_000
+    assert build < 0.5  # typically ~50 ms; loose to stay robust on a loaded machine
+
+
+def test_not_landed_shows_start_pose_and_reason(infeasible):
+    v = jl.viz.show(infeasible).viewer
+    assert v.action is None and v.clip is None
+    assert v.play_button.disabled
+    assert "infeasible" in v.status.value and infeasible.reason[:40] in v.status.value
+    np.testing.assert_allclose(v.nodes[0][0].position, infeasible.animation.positions[0, 0])
+    v.play()  # harmless without a clip
+
+
+def test_compare_overlays_jumps_on_one_timeline(landed, ch):
+    other = jl.simulate(ch, jl.JumpSpec(target=(0.4, 0, 1.0)))
+    v = jl.viz.compare([landed, other], names=["far", "near"]).viewer
+    assert len(v.nodes) == 2
+    roots = [n[0] for n in v.nodes]
+    assert roots[0].name != roots[1].name
+    colours = [
+        {m.material.color for m in r.children if isinstance(m, p3.Mesh)} for r in roots
+    ]  # fmt: skip
+    assert colours[0].isdisjoint(colours[1])
+    assert v.action is not None
+    names = [t.name for t in v.clip.tracks]
+    assert len(names) == len(set(names))
+    assert v.clip.duration == pytest.approx(
+        max(landed.animation.times[-1], other.animation.times[-1])
+    )
+    assert "far" in v.status.value and "near" in v.status.value
+    assert v.payload_bytes() < 2_000_000
+    with pytest.raises(jl.JumpError):
+        jl.viz.compare([landed])
+    with pytest.raises(jl.JumpError):
+        jl.viz.compare([landed, other], names=["one"])
+
+
+def test_interactive_target_resimulates(landed, ch):
+    box = jl.viz.show(landed, interactive_target=True, character=ch, spec=landed.spec)
+    v = box.viewer
+    old_clip = v.clip
+    v.target_slider.value = 1.2
+    assert v.clip is not old_clip
+    assert v.results[0].spec.target == pytest.approx((0, 0, 1.2))
+    assert v.results[0].status == "landed"
+    v.target_slider.value = 1.0  # a second swap closes the first swap's leftovers
+    assert not old_clip.comm
+
+
+def test_limit_editor_resimulates_and_reports(ch):
+    box = jl.viz.limit_editor(ch, jl.JumpSpec(target=(0, 0, 1.2)))
+    ed = box.editor
+    assert ed.message.value.startswith("landed")
+    ed.joint.value = "knee_l"
+    lo, hi = np.degrees(ch.skeleton.limits[ch.skeleton.index["knee_l"], 0])
+    assert ed.sliders["pitch"].value == pytest.approx((lo, hi))
+    assert ed.arc_group in ed.viewer.nodes[0][ch.skeleton.index["hip_l"]].children
+    arc = ed.arcs[0].geometry.attributes["position"].array
+    np.testing.assert_allclose(np.linalg.norm(arc[1], axis=-1), ed.ARC_RADII[0], rtol=1e-5)
+    # a stiff knee: the jump cannot store enough energy
+    ed.sliders["pitch"].value = (0.0, 5.0)
+    before = ed.viewer.clip
+    ed.button.click()
+    assert not ed.message.value.startswith("landed"), ed.message.value
+    assert ed.viewer.clip is not before or ed.viewer.clip is None
+    assert ed.character.skeleton.limits[ch.skeleton.index["knee_l"], 0, 1] == pytest.approx(
+        np.radians(5)
+    )
+    assert ed.arc_group in ed.viewer.nodes[0][ch.skeleton.index["hip_l"]].children
+    # yaw outside +-90 deg: reported, not raised
+    ed.sliders["yaw"].value = (-120.0, 10.0)
+    assert ed.resimulate() is None
+    assert "yaw" in ed.message.value and "90" in ed.message.value
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: jl.viz.show("not a result"),
+        lambda: jl.viz.show(None),
+        lambda: jl.viz.compare("abc"),
+        lambda: jl.viz.limit_editor("not a character", jl.JumpSpec(target=(0, 0, 1))),
+    ],
+)
+def test_bad_input_raises_jump_error(call):
+    with pytest.raises(jl.JumpError):
+        call()
+
+
+def test_bad_character_or_size_raises(landed):
+    small = jl.Character(
+        jl.Skeleton([jl.Joint("pelvis", None, (0, 1, 0), 1.0)]), (), name="tiny"
+    )  # fmt: skip
+    with pytest.raises(jl.JumpError, match="character"):
+        jl.viz.show(landed, character=small)
+    with pytest.raises(jl.JumpError, match="width"):
+        jl.viz.show(landed, width=0)
+    with pytest.raises(jl.JumpError, match="spec"):
+        jl.viz.show(landed, interactive_target=True, spec="x")
