@@ -20,6 +20,8 @@ dependencies:
   - pytest>=8
   - hypothesis>=6.100
   - nbval>=0.11
+  - nbformat>=5.9
+  - nbclient>=0.8
   - pyyaml
   - packaging
   - ruff

@@ -99,6 +99,22 @@ CELLS = [
     jl.viz.show(res)
     """),
     md("""
+    Two jumps in one scene, each character in its own colour on one timeline: the
+    global and the varying spring constants of Table 5.1 for the same target.
+    """),
+    code("""
+    varying = jl.simulate(jl.thesis_character("Varying Normal"), spec)
+    jl.viz.compare([res, varying], names=["global k = 20000", "varying k"])
+    """),
+    md("""
+    **The thesis's Handles (Figure 4.5).** Pick a joint, narrow or widen its pitch, yaw
+    and roll ranges, see the allowed arcs drawn on the joint, and re-simulate. Try a
+    knee that bends only 60°: the jump becomes infeasible and the label says why.
+    """),
+    code("""
+    jl.viz.limit_editor(ch, spec)
+    """),
+    md("""
     ## 4. Diagnostics over time
 
     Heights, the stored energy against the needed energy, the joint angles and the
