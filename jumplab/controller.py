@@ -104,9 +104,8 @@ class JumpSpec:
         Frame time, s, in (0, t_windup] (default 1/60).
     grid : int or 3 ints
         Sample-field resolution (default 21 per axis). Odd sizes sample the
-        character's mid-plane x = 0: the deepest balanced crouches that keep both
-        feet flat lie in a sliver only a few millimetres wide around it, which an
-        even grid steps over (20^3 finds at most 230 J, 21^3 339 J at k = 20000).
+        character's mid-plane x = 0, where a symmetric character's deepest
+        balanced crouches lie (at k = 20000: 339.9 J on 21^3, 334.8 J on 20^3).
     takeoff_utilization : float
         Legs are extended when every leg muscle's utilization is below this
         (thesis: 0.1).

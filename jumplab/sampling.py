@@ -287,15 +287,30 @@ def energy_field(character, needed_energy=None, grid=(20, 20, 20), epsilon=0.05,
     lo, hi = balanced_box(character, stance)
     axes = [np.linspace(lo[i], hi[i], int(g[i])) for i in range(3)]
     pelvis = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
+    parts = [_measure(character, pelvis[i:i + CHUNK], stance, ik, max_iter)
+             for i in range(0, len(pelvis), CHUNK)]  # fmt: skip
+    me, util, err, inside, feasible = (np.concatenate(x) for x in zip(*parts))
+    return SampleField(
+        tuple(int(v) for v in g), pelvis, me.sum(-1), me, util, err, inside, feasible,
+        None if needed_energy is None else float(needed_energy), eps,
+    )  # fmt: skip
+
+
+#: Samples per block: every block is one vectorized computation. Blocks keep the
+#: working arrays (N x 18 joints x 3 x 3 rotations) in cache, so the cost grows
+#: linearly with the number of samples instead of faster.
+CHUNK = 4096
+
+
+def _measure(character, pelvis, stance, ik, max_iter):
+    """Energy, utilization, balance and feasibility of one block of pelvis samples."""
     if ik == "analytic":
         _, pos, _, _, feasible = solve_legs_analytic(character, pelvis, stance)
     else:
         euler, pos, err, foot_err, _ = solve_legs(character, pelvis, stance, max_iter=max_iter)
-        feasible = (err <= DEFAULT_TOL) & (foot_err < 1e-9) & skel.within_limits(euler)
+        feasible = (
+            (err <= DEFAULT_TOL) & (foot_err < 1e-9) & character.skeleton.within_limits(euler)
+        )
     bal = character_balance(character, pos)
-    me = character.muscle_energy(pos)
-    return SampleField(
-        tuple(int(v) for v in g), pelvis, me.sum(-1), me, character.utilization(pos),
-        bal["error"], bal["inside"], feasible,
-        None if needed_energy is None else float(needed_energy), eps,
-    )  # fmt: skip
+    return (character.muscle_energy(pos), character.utilization(pos), bal["error"],
+            bal["inside"], feasible)  # fmt: skip
