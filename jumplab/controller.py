@@ -59,7 +59,7 @@ from .errors import JumpError, as_vector, check_in_range, check_positive
 from .ik import LegStance, ccd
 from .kinematics import GRAVITY, kinetic_energy, takeoff_velocity, windup_acceleration
 from .rotations import euler_to_matrix, matrix_to_euler
-from .sampling import SampleField, energy_field, solve_legs_analytic
+from .sampling import SampleField, energy_field, least_balance_error, solve_legs_analytic
 from .scene import Scene
 from .torque import (
     METHODS,
@@ -687,8 +687,7 @@ def simulate(character, spec: JumpSpec, scene: Scene | None = None) -> JumpResul
             return (f"the pose gives a_calc . a_hat_des = {np.dot(a_now, a) / np.linalg.norm(a):.2f}"
                     f" m/s^2 of the {(1 - spec.epsilon) * np.linalg.norm(a):.2f} m/s^2 needed.")  # fmt: skip
 
-    c = np.flatnonzero(cand)
-    chosen = int(c[np.argmin(np.linalg.norm(field_.balance_error[c], axis=-1))])
+    chosen = least_balance_error(cand, field_.balance_error)
     goal = field_.pelvis[chosen]
     diag["chosen_sample"] = chosen
     diag["chosen_pelvis"] = goal

@@ -31,7 +31,13 @@ from .errors import JumpError, check_in_range
 from .ik import DEFAULT_TOL, LegStance, _rotation_angle, solve_legs, two_bone_leg
 from .rotations import euler_to_matrix, matrix_to_euler
 
-__all__ = ["SampleField", "balanced_box", "solve_legs_analytic", "energy_field"]
+__all__ = [
+    "SampleField",
+    "balanced_box",
+    "solve_legs_analytic",
+    "energy_field",
+    "least_balance_error",
+]
 
 
 def balanced_box(character, stance=None):
@@ -89,6 +95,24 @@ def solve_legs_analytic(character, pelvis_position, stance, atol=1e-9):
             err, np.linalg.norm(positions[:, ix[f"ankle_{s}"]] - stance.ankle[s], axis=-1)
         )
     return euler, positions, err, foot_err, feasible
+
+
+def least_balance_error(candidates, balance_error) -> int | None:
+    """The candidate sample with the smallest balance error, or None (sections 3.5.2.1, 3.6.1).
+
+    "These plausible solutions are then ordered by their balance error ... The
+    first result of this list is then chosen" - the rule both methods share.
+
+    Parameters
+    ----------
+    candidates : array_like of bool, (N,)
+    balance_error : array_like, (N, 2)
+        m.
+    """
+    c = np.flatnonzero(candidates)
+    if c.size == 0:
+        return None
+    return int(c[np.argmin(np.linalg.norm(np.asarray(balance_error)[c], axis=-1))])
 
 
 def _grid_bfs(ok, seed):
@@ -248,10 +272,7 @@ class SampleField:
     @property
     def chosen(self) -> int | None:
         """Index of the candidate with the least balance error, or None if there is none."""
-        c = np.flatnonzero(self.candidates)
-        if c.size == 0:
-            return None
-        return int(c[np.argmin(np.linalg.norm(self.balance_error[c], axis=-1))])
+        return least_balance_error(self.candidates, self.balance_error)
 
 
 def energy_field(character, needed_energy=None, grid=(20, 20, 20), epsilon=0.05, ik="analytic",

@@ -153,7 +153,7 @@ from .errors import JumpError, as_vector, check_in_range, check_positive
 from .ik import LegStance
 from .kinematics import GRAVITY
 from .rotations import axis_angle_matrix, euler_to_matrix, matrix_to_euler
-from .sampling import SampleField, energy_field, solve_legs_analytic
+from .sampling import SampleField, energy_field, least_balance_error, solve_legs_analytic
 
 __all__ = [
     "METHODS",
@@ -624,10 +624,7 @@ class TorqueField:
     @property
     def chosen(self) -> int | None:
         """The candidate with the least balance error, or None."""
-        c = np.flatnonzero(self.candidates)
-        if c.size == 0:
-            return None
-        return int(c[np.argmin(np.linalg.norm(self.balance_error[c], axis=-1))])
+        return least_balance_error(self.candidates, self.balance_error)
 
     @property
     def best_projection(self) -> float:
