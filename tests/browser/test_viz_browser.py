@@ -109,7 +109,13 @@ def _stable(canvas, settle_s=0.4):
     raise AssertionError("the canvas kept changing while paused/stopped")
 
 
-def test_jump_view_draws_plays_and_resimulates(page, lab, work_dir):
+def _report(capsys, message):
+    """Print past pytest's output capture, so the measurement shows in the CI log."""
+    with capsys.disabled():
+        print(f"\n[browser] {message}")
+
+
+def test_jump_view_draws_plays_and_resimulates(page, lab, work_dir, capsys):
     path = _write_notebook(work_dir)
     try:
         lab.open_notebook(path.relative_to(path.parents[3]).as_posix(), workspace="viz")
@@ -193,10 +199,10 @@ def test_jump_view_draws_plays_and_resimulates(page, lab, work_dir):
         latency = time.monotonic() - t0
         assert after is not None, "moving the target slider did not change the picture"
         _capture(canvas, "resimulated")
-        print(f"\nslider-to-redraw latency: {latency * 1000:.0f} ms")
+        _report(capsys, f"slider-to-redraw latency: {latency * 1000:.0f} ms")
         assert latency < RESIM_LIMIT_S, f"re-simulation took {latency:.2f} s to redraw"
         assert "1.25" in slider.inner_text()
-        print(viewer.locator(".widget-label", has_text="simulated in").first.inner_text())
+        _report(capsys, viewer.locator(".widget-label", has_text="simulated in").first.inner_text())
 
         # a second re-simulation also closes the first one's leftover widgets
         before = _stable(canvas)
