@@ -181,7 +181,7 @@ CELLS = [
     """),
     md("""
     * The thesis's method runs but its feet slide 1–2 cm during the thrust (the
-      "contortions") and it misses by up to 2 cm.
+      "contortions") and it misses by up to 2.3 cm.
     * The corrected method is honest about strength: at k = 20000 the legs cannot push
       hard enough along the desired acceleration, and the result says how much stiffer
       the springs would need to be; at 40000 it lands like the energy method.
