@@ -8,7 +8,7 @@ EXTRAS := test,bench
 LAB_FLAGS ?= $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 
 .DEFAULT_GOAL := lab
-.PHONY: lab test lint format bench clean venv student reproduce
+.PHONY: lab test lint format bench clean venv student reproduce notebooks
 
 # Create the virtual environment with $(PYTHON), refusing interpreters older than 3.10.
 $(VPY):
@@ -47,6 +47,10 @@ bench: $(STAMP)
 # Student versions of the notebooks (solutions replaced by stubs) in build/student/.
 student: $(STAMP)
 	$(VPY) -m jumplab.student --src notebooks --out build/student
+
+# Rebuild every notebook from tools/notebooks/ and run it in a fresh kernel.
+notebooks: $(STAMP)
+	$(VPY) tools/build_notebooks.py
 
 # Every reproduced table (CSV, Markdown) and figure (PNG), without Jupyter.
 reproduce: $(STAMP)
