@@ -328,7 +328,7 @@ def _leg_muscle_utilization(character, positions):
     return character.utilization(positions).max(axis=-1)
 
 
-def _rebalance(character, pelvis, euler, positions, centre_xz, prev_err, spec):
+def _rebalance(character, euler, positions, centre_xz, prev_err, spec):
     """One frame of the upper-body PD (3.3): bend the spine against the balance error."""
     skel = character.skeleton
     ix = skel.index
@@ -522,7 +522,7 @@ def _thrust_planted(character, spec, legs, pelvis, euler, t, rec, centre, prev_b
             break
         v_next = (p_next - pelvis) / dt  # what the pelvis really did this frame
         pos_next, _ = skel.forward_kinematics(p_next, e_next)
-        e_next, prev_bal = _rebalance(character, p_next, e_next, pos_next, centre, prev_bal, spec)
+        e_next, prev_bal = _rebalance(character, e_next, pos_next, centre, prev_bal, spec)
         v, pelvis, euler = v_next, p_next, e_next
         t += dt
         thrust_frames += 1
@@ -567,7 +567,7 @@ def _thrust_torque_thesis(character, spec, pelvis, euler, t, rec):
                     f"(utilization {util:.2f}).")  # fmt: skip
 
 
-def _check_scene(spec, scene, character):
+def _check_scene(spec, scene):
     if scene.contains(np.array(spec.target) + [0, 1e-9, 0]):
         raise JumpError(f"target {spec.target} lies inside a box of the scene; aim on a surface")
     below = scene.raycast_down(np.array(spec.start) + [0, 1e-6, 0])
@@ -604,7 +604,7 @@ def simulate(character, spec: JumpSpec, scene: Scene | None = None) -> JumpResul
     scene = Scene.flat() if scene is None else scene
     if not isinstance(spec, JumpSpec):
         raise JumpError(f"spec must be a jumplab.JumpSpec, got {type(spec).__name__}")
-    _check_scene(spec, scene, character)
+    _check_scene(spec, scene)
     skel = character.skeleton
     ix = skel.index
     start = np.array(spec.start)
@@ -719,7 +719,7 @@ def simulate(character, spec: JumpSpec, scene: Scene | None = None) -> JumpResul
             return result("failed", f"windup: the legs cannot reach the planted feet with the "
                           f"pelvis at {np.round(pelvis + step, 3).tolist()} m.", sample_field=field_)  # fmt: skip
         pos, _ = skel.forward_kinematics(new_pelvis, new_euler)
-        new_euler, prev_bal = _rebalance(character, new_pelvis, new_euler, pos, centre,
+        new_euler, prev_bal = _rebalance(character, new_euler, pos, centre,
                                          prev_bal, spec)  # fmt: skip
         pelvis, euler = new_pelvis, new_euler
         t += dt

@@ -97,6 +97,16 @@ def _wait_until(fn, timeout_s, interval_s=0.05):
         time.sleep(interval_s)
 
 
+def _wait_for_change(canvas, before, min_pixels, timeout_s, interval_s=0.05):
+    """The first capture differing from ``before`` in more than ``min_pixels``, or None."""
+
+    def changed():
+        image = _capture(canvas)
+        return image if _changed(before, image) > min_pixels else None
+
+    return _wait_until(changed, timeout_s, interval_s)
+
+
 def _stable(canvas, settle_s=0.4):
     """A capture after the picture stopped changing (bounded)."""
     prev = _capture(canvas)
@@ -172,10 +182,7 @@ def test_jump_view_draws_plays_and_resimulates(page, lab, work_dir, capsys):
         button("pause").click()
         before = _stable(canvas)
         button("ghosts").click()
-        after = _wait_until(
-            lambda: (lambda im: im if _changed(before, im) > 100 else None)(_capture(canvas)),
-            5,
-        )
+        after = _wait_for_change(canvas, before, 100, 5)
         assert after is not None, "toggling ghosts did not change the picture within 5 s"
         _capture(canvas, "ghosts")
         assert _character_mask(after).sum() > _character_mask(before).sum()
@@ -191,11 +198,7 @@ def test_jump_view_draws_plays_and_resimulates(page, lab, work_dir, capsys):
         handle.focus()
         page.keyboard.press("ArrowRight")  # +0.05 m: one re-simulation
         t0 = time.monotonic()
-        after = _wait_until(
-            lambda: (lambda im: im if _changed(before, im) > 50 else None)(_capture(canvas)),
-            RESIM_LIMIT_S + 3,
-            0.02,
-        )
+        after = _wait_for_change(canvas, before, 50, RESIM_LIMIT_S + 3, 0.02)
         latency = time.monotonic() - t0
         assert after is not None, "moving the target slider did not change the picture"
         _capture(canvas, "resimulated")
@@ -208,19 +211,13 @@ def test_jump_view_draws_plays_and_resimulates(page, lab, work_dir, capsys):
         before = _stable(canvas)
         handle.focus()
         page.keyboard.press("ArrowRight")
-        after = _wait_until(
-            lambda: (lambda im: im if _changed(before, im) > 50 else None)(_capture(canvas)),
-            RESIM_LIMIT_S + 3,
-        )
+        after = _wait_for_change(canvas, before, 50, RESIM_LIMIT_S + 3)
         assert after is not None, "the second re-simulation did not change the picture"
 
         # 5. a camera preset switches the view
         before = _stable(canvas)
         button("top").click()
-        after = _wait_until(
-            lambda: (lambda im: im if _changed(before, im) > 1000 else None)(_capture(canvas)),
-            5,
-        )
+        after = _wait_for_change(canvas, before, 1000, 5)
         assert after is not None, "the top camera preset did not change the view"
         _capture(canvas, "top")
 
