@@ -369,6 +369,8 @@ FIELD_SAMPLES = {"analytic": 64**3, "ccd": 24**3}
 
 def _grid_shape(grid, limit) -> np.ndarray:
     """``grid`` as 3 whole numbers >= 2 whose product is at most ``limit`` (JumpError)."""
+    if type(grid) is int and 2 <= grid and grid**3 <= limit:  # the usual call, ~10 us less
+        return np.full(3, grid)
     if isinstance(grid, (list, tuple, np.ndarray)):
         if len(grid) != 3:
             raise JumpError(f"grid must be one whole number or 3 (x, y, z), got {grid!r}")
@@ -411,15 +413,20 @@ def energy_field(
     if ik not in ("analytic", "ccd"):
         raise JumpError(f"ik must be 'analytic' or 'ccd', got {ik!r}")
     g = _grid_shape(grid, FIELD_SAMPLES[ik])
-    eps = float(check_in_range("epsilon", epsilon, 0.0, 1.0, high_open=True))
+    if type(epsilon) is float and 0.0 <= epsilon < 1.0:  # (NaN fails): ~10 us less a call
+        eps = epsilon
+    else:
+        eps = float(check_in_range("epsilon", epsilon, 0.0, 1.0, high_open=True))
     if stance is None:
         stance = _rest_stance(character)
     pelvis = _pelvis_grid(*balanced_box(character, stance), g)
-    me, util, err, inside, feasible = _measure_blocks(character, pelvis, stance, ik, max_iter)
+    energy, me, util, err, inside, feasible = _measure_blocks(
+        character, pelvis, stance, ik, max_iter
+    )
     return SampleField(
         tuple(int(v) for v in g),
         pelvis,
-        me.sum(-1),
+        energy,
         me,
         util,
         err,
@@ -459,7 +466,7 @@ MIN_THREAD_BLOCK = 8192
 def _measure_blocks(character, pelvis, stance, ik, max_iter):
     """:func:`_measure` over blocks of at most ``CHUNK`` samples (in threads for the
     analytic field: as many equal blocks as a multiple of the threads), joined in order:
-    energy, utilization, balance error, inside, feasible."""
+    energy, muscle energy, utilization, balance error, inside, feasible."""
     n = len(pelvis)
     threads = max(1, min(FIELD_THREADS, n // MIN_THREAD_BLOCK)) if ik == "analytic" else 1
     blocks = -(-n // CHUNK)
@@ -481,22 +488,38 @@ def _measure_blocks(character, pelvis, stance, ik, max_iter):
 
 
 def _measure(character, pelvis, stance, ik, max_iter):
-    """Energy, utilization, balance and feasibility of one block of pelvis samples."""
+    """Energy, muscle energy, utilization, balance and feasibility of one block of pelvis
+    samples."""
     if ik == "analytic":
         # the fused pass: the general path below with solve_legs_analytic, to rounding
         cosines, err, inside, feasible = field_measures(character, pelvis, stance)
-        util = 0.5 * (1.0 + np.ascontiguousarray(cosines.T))
-    else:
-        euler, pos, err, foot_err, _ = solve_legs(character, pelvis, stance, max_iter=max_iter)
-        feasible = (
-            (err <= DEFAULT_TOL) & (foot_err < 1e-9) & character.skeleton.within_limits(euler)
-        )
-        bal = character_balance(character, pos)
-        util, err, inside = character.utilization(pos), bal["error"], bal["inside"]
-    return _spring_energy(character, util), util, err, inside, feasible
+        return (*_spring_energy_t(character, cosines), err, inside, feasible)
+    euler, pos, err, foot_err, _ = solve_legs(character, pelvis, stance, max_iter=max_iter)
+    feasible = (err <= DEFAULT_TOL) & (foot_err < 1e-9) & character.skeleton.within_limits(euler)
+    bal = character_balance(character, pos)
+    util, err, inside = character.utilization(pos), bal["error"], bal["inside"]
+    me = _spring_energy(character, util)
+    return me.sum(-1), me, util, err, inside, feasible
 
 
 def _spring_energy(character, utilization):
     """Character.muscle_energy from the utilization u = (1 + cos theta) / 2 of the same
     angles: k s^2 / 2 with s = 2 r cos(theta / 2) is 2 k r^2 u, no cosine needed."""
     return (np.array([2.0 * mu.k * mu.r * mu.r for mu in character.muscles])) * utilization
+
+
+def _spring_energy_t(character, cosines):
+    """(energy (N,), muscle energy (N, M), utilization (N, M)) from the cosines (M, N), J:
+    :func:`_spring_energy` of ``(1 + cos) / 2``, muscle by muscle (rows of N, a few numpy
+    calls instead of many small ones) and written transposed. The energy is the muscles'
+    sum left to right, as ``sum(-1)`` of 6 adds them (below 8 terms numpy's sum is a plain
+    loop)."""
+    k = np.array([2.0 * mu.k * mu.r * mu.r for mu in character.muscles])[:, None]
+    n = cosines.shape[1]
+    util, me = np.empty((n, len(k))), np.empty((n, len(k)))
+    u = np.multiply(0.5, np.add(1.0, cosines), out=util.T)
+    e = np.multiply(k, u, out=me.T)
+    energy = e[0].copy()
+    for row in e[1:]:
+        energy += row
+    return energy, me, util
