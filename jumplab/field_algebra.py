@@ -76,5 +76,5 @@ def _euler(ca, sa, cb, sb, cc, sc):
     ]
 
 
-def _clip(x, lo, hi):
-    return np.minimum(np.maximum(x, lo), hi)
+def _clip(x, lo, hi, out=None):
+    return np.minimum(np.maximum(x, lo), hi, out=out)

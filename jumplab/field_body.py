@@ -135,6 +135,25 @@ class BodyPlan:
                     [self.fixed[int(idx[m, ends])] - self.fixed[int(idx[m, 0])] for m in rows]
                 )
                 self.const.append((which, rows, vals.T[..., None]))
+        self.pairs = self._pairs(idx, (self.c, self.a, self.b))
+
+    def _pairs(self, idx, cols):
+        """Muscle m and m + M/2 as a (left, right) pair whose three joints are adjacent
+        columns of the position table: [(centre, proximal, distal first column, constant
+        u or None, constant v or None)], or None (then the table is gathered by column)."""
+        h, pairs = len(idx) // 2, []
+        const = {(w, m): vals[:, n] for w, rows, vals in self.const for n, m in enumerate(rows)}
+        for m in range(h):
+            if len(idx) != 2 * h or any(col[m + h] != col[m] + 1 for col in cols):
+                return None
+            ends = []
+            for w in "uv":
+                got = [const.get((w, m + r)) for r in (0, h)]
+                if (got[0] is None) != (got[1] is None):
+                    return None
+                ends.append(None if got[0] is None else np.stack(got, 1))  # (3, 2, 1)
+            pairs.append((*(col[m] for col in cols), *ends))
+        return pairs
 
 
 def _turn(rot, o):
@@ -160,15 +179,26 @@ def _turn(rot, o):
 
 
 def body_positions(plan, pp, world):
-    """Positions of every group's joints, (3, 2, N) each, m.
+    """The position table (3, F + 2 G, N) and every group's joints in it, (3, 2, N) each, m.
 
-    ``pp`` is the pelvis (3, N); ``world`` the world rotations {"hip", "knee", "ankle"}."""
+    ``pp`` is the pelvis (3, N); ``world`` the world rotations {"hip", "knee", "ankle"}. The
+    table holds the F fixed joints the muscles use, then the groups (left, right): each is
+    written there as it is made, so that the muscles read slices of one array."""
+    f = plan.fixed_used.shape[1]
+    table = np.empty((3, f + 2 * len(plan.groups), pp.shape[1]))
+    np.add(pp[:, None, :], plan.fixed_used, out=table[:, :f])
     pos = []
-    for g in plan.groups:
+    for n, g in enumerate(plan.groups):
         base = pp[:, None, :] + g.fixed_parent if g.parent is None else pos[g.parent]
         t = _turn(world[g.rot], g.offset)
-        pos.append(base if t is None else base + t)
-    return pos
+        slot = table[:, f + 2 * n : f + 2 * n + 2]
+        pos.append(_copy(base, slot) if t is None else np.add(base, t, out=slot))
+    return table, pos
+
+
+def _copy(x, out):
+    np.copyto(out, x)
+    return out
 
 
 def _com_xz(plan, pp, pos):
@@ -184,16 +214,37 @@ def _com_xz(plan, pp, pos):
     return s / plan.m_total
 
 
-def muscle_cosines(plan, pp, pos):
-    """cos of the bone angle at every muscle (``u.v / (|u| |v|)``, in [-1, 1]), (M, N)."""
-    table = np.concatenate([pp[:, None, :] + plan.fixed_used, *pos], axis=1)
+def muscle_cosines(plan, table):
+    """cos of the bone angle at every muscle (``u.v / (|u| |v|)``, in [-1, 1]), (M, N), from
+    the position table (:func:`body_positions`)."""
+    if plan.pairs is None:
+        return _cosines(*_gathered(plan, table))
+    n, k = table.shape[-1], len(plan.pairs)
+    u, v = np.empty((3, k, 2, n)), np.empty((3, k, 2, n))
+    for p, (c, a, b, const_u, const_v) in enumerate(plan.pairs):
+        centre = table[:, c : c + 2]
+        for vec, end, const in ((u, a, const_u), (v, b, const_v)):
+            if const is None:
+                np.subtract(table[:, end : end + 2], centre, out=vec[:, p])
+            else:
+                vec[:, p] = const
+    out = np.empty((2, k, n))  # left muscles, then right: the character's order
+    _cosines(u, v, out.transpose(1, 0, 2))
+    return out.reshape(2 * k, n)
+
+
+def _gathered(plan, table):
+    """Each muscle's u and v (3, M, N), gathered from the table column by column."""
     centre = table[:, plan.c]
     vec = {"u": table[:, plan.a] - centre, "v": table[:, plan.b] - centre}
     for which, rows, vals in plan.const:
         vec[which][:, rows] = vals
-    u, v = vec["u"], vec["v"]
+    return vec["u"], vec["v"]
+
+
+def _cosines(u, v, out=None):
     uv, uu, vv = ((x[0] * y[0] + x[1] * y[1]) + x[2] * y[2] for x, y in ((u, v), (u, u), (v, v)))
-    return _clip(uv / np.sqrt(uu * vv), -1.0, 1.0)
+    return _clip(uv / np.sqrt(uu * vv), -1.0, 1.0, out)
 
 
 def _outward(toe, heel, mid):
@@ -214,20 +265,18 @@ def _outward(toe, heel, mid):
 _SIDE = np.array([1.0, -1.0])[:, None, None]
 
 
-_NEXT = [1, 2, 3, 0]  # the polygon's next corner
-
-
 def balance(plan, pp, pos):
     """character_balance's ``error`` (N, 2) and ``inside`` (N,) from the joint positions."""
     com = _com_xz(plan, pp, pos)
     toe, heel = pos[plan.toe][::2], pos[plan.heel][::2]  # (x z, left right, N)
-    out = _outward(toe, heel, 0.5 * (toe + heel))
-    # corners: left toe, right toe, right heel, left heel
-    xz = (
-        np.stack([toe[:, 0], toe[:, 1], heel[:, 1], heel[:, 0]], 1)
-        + plan.half * out[:, [0, 1, 1, 0]]
-    )
-    nxt = xz[:, _NEXT]
+    side = plan.half * _outward(toe, heel, 0.5 * (toe + heel))
+    # corners: left toe, right toe, right heel, left heel, and the first again (so that
+    # the next corners are a view)
+    ring = np.empty((2, 5, pp.shape[1]))
+    np.add(toe, side, out=ring[:, :2])
+    np.add(heel[:, ::-1], side[:, ::-1], out=ring[:, 2:4])
+    ring[:, 4] = ring[:, 0]
+    xz, nxt = ring[:, :4], ring[:, 1:]
     cross = xz[0] * nxt[1] - nxt[0] * xz[1]
     area = 0.5 * (((cross[0] + cross[1]) + cross[2]) + cross[3])
     t = (xz + nxt) * cross

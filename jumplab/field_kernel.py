@@ -69,6 +69,8 @@ class FieldPlan:
         self.foot = [
             _per_leg([stance.foot_rotation[s].reshape(-1)[e] for s in "lr"]) for e in range(9)
         ]
+        if all(_is(f, e) for f, e in zip(self.foot, np.eye(3).ravel().tolist())):
+            self.foot = None  # flat feet: _matmul by it would skip every product
         self._limits(skel.limits[legs], atol)  # (joint, leg, axis, lo/hi)
         self.body = BodyPlan(character, legs)
 
@@ -153,60 +155,91 @@ def field_plan(character, stance, atol=1e-9):
     return _PLANS[key]
 
 
-def _unit_pair(x, y):
+def _unit_pair(x, y, out=(None, None)):
     """(cos, sin) of ``atan2(y, x)`` (NaN where x = y = 0: those rows are redone, see
-    :func:`_exactly`)."""
+    :func:`_exactly`), into ``out`` if given."""
     n = np.sqrt(x * x + y * y)
-    return x / n, y / n
+    return np.divide(x, n, out=out[0]), np.divide(y, n, out=out[1])
 
 
-def _two_bone(d, l1, l2):
+_NO_OUT = ([None] * 6, [None] * 6)  # numpy's out=None: a new array
+
+
+def _two_bone(d, l1, l2, out=_NO_OUT):
     """:func:`jumplab.ik.two_bone_leg` on the hip-to-ankle vectors ``d`` (3, ...): (cos,
-    sin) of the hip's pitch and roll and of the knee, and reachability."""
+    sin) of the hip's pitch and roll and of the knee, and reachability. The cosines and
+    sines go into ``out`` (rows 0-2 of the stacked cos and sin, :func:`_legs`) if given."""
     d = np.asarray(d)
+    c, s = out
     d0, d1, d2 = d
     dd = d * d
     cos_q = (((dd[0] + dd[1]) + dd[2]) - l1 * l1 - l2 * l2) / (2 * l1 * l2)
     reach = (cos_q <= 1 + 1e-12) & (cos_q >= -1 - 1e-12)
-    cq = _clip(cos_q, -1.0, 1.0)  # cos(arccos c) = c
-    sq = np.sqrt((1.0 - cq) * (1.0 + cq))  # q in [0, pi]
+    cq = _clip(cos_q, -1.0, 1.0, c[2])  # cos(arccos c) = c
+    sq = np.sqrt((1.0 - cq) * (1.0 + cq), out=s[2])  # q in [0, pi]
     w = l1 + l2 * cq
-    sr = _clip(d0 / w, -1.0, 1.0)  # sin(arcsin t) = t
-    cr = np.sqrt((1.0 - sr) * (1.0 + sr))  # roll in [-pi/2, pi/2]
+    sr = _clip(d0 / w, -1.0, 1.0, s[1])  # sin(arcsin t) = t
+    cr = np.sqrt((1.0 - sr) * (1.0 + sr), out=c[1])  # roll in [-pi/2, pi/2]
     # pitch = atan2(d2, d1) - atan2(-l2 sin q, -w cos roll): the difference's cos and sin
     y2, x2 = -l2 * sq, -(w * cr)
-    return _unit_pair(d1 * x2 + d2 * y2, d2 * x2 - d1 * y2), (cr, sr), (cq, sq), reach
+    pitch = _unit_pair(d1 * x2 + d2 * y2, d2 * x2 - d1 * y2, (c[0], s[0]))
+    return pitch, (cr, sr), (cq, sq), reach
 
 
-def _hip_knee(pitch, roll, q):
+def _hip_knee(pitch, roll, q, out=None):
     """The hip's rotation (pitch, no yaw, roll) and its product with the knee's (pitch
     only): :func:`_matmul` of the two :func:`_euler` matrices, written out (the products by
-    their constant 0 and 1 entries skipped as there, in the same order)."""
+    their constant 0 and 1 entries skipped as there, in the same order). The knee's nine
+    entries go into ``out`` (9, ...) if given."""
     (ca, sa), (cc, sc), (cq, sq) = pitch, roll, q
-    hip = [cc, -sc, 0.0, ca * sc, ca * cc, -sa, sa * sc, sa * cc, ca]
+    k = [None] * 9 if out is None else list(out)
+    h3, h6 = np.multiply(ca, sc, out=k[3]), np.multiply(sa, sc, out=k[6])
+    hip = [cc, -sc, 0.0, h3, ca * cc, -sa, h6, sa * cc, ca]
     msq = -sq
     knee = [
-        cc,
-        hip[1] * cq,
-        hip[1] * msq,
-        hip[3],
-        hip[4] * cq + hip[5] * sq,
-        hip[4] * msq + hip[5] * cq,
-        hip[6],
-        hip[7] * cq + ca * sq,
-        hip[7] * msq + ca * cq,
+        cc if out is None else _copy(cc, out[0]),
+        np.multiply(hip[1], cq, out=k[1]),
+        np.multiply(hip[1], msq, out=k[2]),
+        h3,
+        _madd(hip[4], cq, hip[5], sq, k[4]),
+        _madd(hip[4], msq, hip[5], cq, k[5]),
+        h6,
+        _madd(hip[7], cq, ca, sq, k[7]),
+        _madd(hip[7], msq, ca, cq, k[8]),
     ]
     return hip, knee
 
 
-def _ankle(shank, foot):
+def _shank(pitch, roll, q):
+    """The entries 0, 3, 6, 7 and 8 of :func:`_hip_knee`'s knee (the others None): all
+    that :func:`_ankle` reads with the feet's rotation the identity."""
+    (ca, sa), (cc, sc), (cq, sq) = pitch, roll, q
+    h7 = sa * cc
+    return [cc, None, None, ca * sc, None, None, sa * sc, h7 * cq + ca * sq, h7 * -sq + ca * cq]
+
+
+def _madd(a, b, c, d, out):
+    """``a * b + c * d`` (into ``out`` if given)."""
+    t = np.multiply(a, b, out=out)
+    t += c * d
+    return t
+
+
+def _copy(x, out):
+    np.copyto(out, x)
+    return out
+
+
+def _ankle(shank, foot, out=_NO_OUT):
     """:func:`jumplab.rotations.matrix_to_euler` of ``shank^T foot``: (cos, sin) of pitch,
-    yaw and roll. (With the feet's rotation the identity, :func:`_matmul` by it is the
-    transpose: every product is by 0 or 1.)"""
+    yaw and roll, into rows 3-5 of ``out`` if given. (``foot`` None: the identity, and
+    ``shank^T`` is the product.)"""
+    c, s = out
     shank_t = [shank[3 * j + i] for i in range(3) for j in range(3)]
     r = shank_t if foot is None else _matmul(shank_t, foot)
-    sy = _clip(r[2], -1.0, 1.0)
-    return _unit_pair(r[8], -r[5]), (np.sqrt((1.0 - sy) * (1.0 + sy)), sy), _unit_pair(r[0], -r[1])
+    sy = _clip(r[2], -1.0, 1.0, s[4])
+    yaw = (np.sqrt((1.0 - sy) * (1.0 + sy), out=c[4]), sy)
+    return _unit_pair(r[8], -r[5], (c[3], s[3])), yaw, _unit_pair(r[0], -r[1], (c[5], s[5]))
 
 
 #: Closer than this to a branch cut or to gimbal lock, an angle hangs on rounding: a pitch
@@ -232,40 +265,42 @@ def _exactly(skel, pp, stance, side, rows, trig):
 
 
 def _legs(plan, pp):
-    """(cos, sin) of the nine Euler axes (hip, knee, ankle) of both planted legs at once,
-    unclipped, as (2, N) arrays (left, right) or constants, and reachability (2, N).
+    """(cos, sin) of the six varying Euler axes of both planted legs at once, unclipped, as
+    (6, 2, N) arrays (hip pitch, hip roll, knee, ankle pitch, yaw, roll; left, right), and
+    reachability (2, N).
 
-    Every operation acts element by element, so each leg gets the bits it gets alone."""
+    Every operation acts element by element, so each leg gets the bits it gets alone; the
+    results are written into the stacked arrays as they are made."""
+    n = pp.shape[1]
+    c, s = np.empty((6, 2, n)), np.empty((6, 2, n))
     d = plan.ankle - (pp[:, None, :] + plan.hip)  # hip to ankle, (3, 2, N)
-    pitch, roll, q, reach = _two_bone(d, plan.l1, plan.l2)
-    ank = _ankle(_hip_knee(pitch, roll, q)[1], plan.foot)
+    pitch, roll, q, reach = _two_bone(d, plan.l1, plan.l2, (c, s))
+    shank = _shank(pitch, roll, q) if plan.foot is None else _hip_knee(pitch, roll, q)[1]
+    _ankle(shank, plan.foot, (c, s))
     # NaN (no direction), an atan2 angle ~ +-pi (cos < 0, sin ~ 0) or cos yaw ~ 0
-    fine = ank[1][0] >= _DEGENERATE
-    for c, s in (pitch, ank[0], ank[2]):
-        fine &= (c >= 0.0) | (np.abs(s) >= _DEGENERATE)
+    fine = c[4] >= _DEGENERATE
+    for i in (0, 3, 5):
+        fine &= (c[i] >= 0.0) | (np.abs(s[i]) >= _DEGENERATE)
     if not fine.all():
         for li, side in enumerate("lr"):
             rows = np.flatnonzero(~fine[li])
             if rows.size:
-                trig = [(c[li], s[li]) for c, s in (pitch, roll, q, *ank)]
+                trig = [(c[i, li], s[i, li]) for i in range(6)]
                 _exactly(plan.skel, pp, plan.stance, side, rows, trig)
-    zero = (1.0, 0.0)
-    return [pitch, zero, roll, q, zero, zero, *ank], reach
+    return c, s, reach
 
 
-def _limits(plan, axes):
-    """Clip the nine axes to the joint limits: (within them to ``atol``, (2, N); the nine
-    clipped (cos, sin)).
+def _limits(plan, c, s):
+    """Clip the six varying axes (c, s: (6, 2, N), in place) to the joint limits: (within
+    them to ``atol``, (2, N); the nine clipped (cos, sin)).
 
-    The six axes that vary are stacked into (6, 2, N) arrays. An angle x is compared with
-    a limit e by the sign of sin(x - e) = cos e sin x - sin e cos x (limits around 0
-    within (-pi, pi), as joints have; at e = 0 this is the sign of sin x), taken as a
-    comparison of the two products, which for floats is exactly the sign of their
-    difference: no angle is computed. Other limits compare the angle. Clipping moves an
-    angle onto a limit: its cosine and sine are the limit's. The three axes that are 0
-    (hip yaw, knee yaw and roll) were checked and clipped once, in the plan."""
-    c = np.stack([axes[i][0] for i in plan.varying])
-    s = np.stack([axes[i][1] for i in plan.varying])
+    An angle x is compared with a limit e by the sign of sin(x - e) = cos e sin x - sin e
+    cos x (limits around 0 within (-pi, pi), as joints have; at e = 0 this is the sign of
+    sin x), taken as a comparison of the two products, which for floats is exactly the
+    sign of their difference: no angle is computed. Other limits compare the angle.
+    Clipping moves an angle onto a limit: its cosine and sine are the limit's. The three
+    axes that are 0 (hip yaw, knee yaw and roll) were checked and clipped once, in the
+    plan."""
     # [0]: outside the limit by more than atol, [1]: outside it (clipped), (6, 2, N) each
     lower = (plan.lower[0] * s < plan.lower[1] * c) & (s < 0.0)
     upper = (plan.upper[0] * s > plan.upper[1] * c) & (s >= 0.0)
@@ -277,27 +312,45 @@ def _limits(plan, axes):
     ok = ~(lower[0] | upper[0]).any(0) & plan.const_ok
     for edge, moved in ((plan.lower, lower[1]), (plan.upper, upper[1])):
         if moved.any():
-            np.copyto(c, edge[0][1], where=moved)
-            np.copyto(s, edge[1][1], where=moved)
+            mask = _mask(moved)
+            _select(c, edge[0][1], mask)
+            _select(s, edge[1][1], mask)
     trig = list(plan.const_trig)
     for n, i in enumerate(plan.varying):
         trig[i] = (c[n], s[n])
     return ok, trig
 
 
+def _mask(where):
+    """All 64 bits set where ``where``, none elsewhere (int64)."""
+    mask = where.astype(np.int64)
+    return np.negative(mask, out=mask)
+
+
+def _select(x, value, mask):
+    """``x[mask] = value`` (broadcast) in place, bit for bit: x ^= (x ^ value) & mask.
+    (np.copyto with where= takes 3 times as long on these masks.)"""
+    bits = x.view(np.int64)
+    t = np.bitwise_xor(bits, value.view(np.int64))
+    t &= mask
+    np.bitwise_xor(bits, t, out=bits)
+
+
 def _world(trig):
     """World rotations of the clipped hip, knee and ankle (lists of 9, the ankle's (3, 3, 2,
     N)): the ankle's product has no constant entry, so it is one stacked product, summed
     in the same order as :func:`_dot`."""
+    k = None
     if all(_is(trig[i][0], 1.0) and _is(trig[i][1], 0.0) for i in _CONSTANT):
-        hip, knee = _hip_knee(trig[0], trig[2], trig[3])
+        k = np.empty((9, *trig[0][0].shape))
+        hip, knee = _hip_knee(trig[0], trig[2], trig[3], k)
     else:  # a limit keeps a yaw or roll off 0
         hip = _euler(*trig[0], *trig[1], *trig[2])
         knee = _matmul(hip, _euler(*trig[3], *trig[4], *trig[5]))
     ank = _euler(*trig[6], *trig[7], *trig[8])
     if any(type(x) is float for x in knee + ank):
         return {"hip": hip, "knee": knee, "ankle": _matmul(knee, ank)}
-    a = np.array(knee).reshape(3, 3, *knee[0].shape)
+    a = (np.array(knee) if k is None else k).reshape(3, 3, *knee[0].shape)
     b = np.array(ank).reshape(3, 3, *ank[0].shape)
     w = a[:, 0, None] * b[0]  # row i of the product: sum over k of a[i, k] b[k, :]
     w += a[:, 1, None] * b[1]
@@ -332,12 +385,12 @@ def field_measures(character, pelvis, stance, atol=1e-9):
         return _general(character, pelvis, stance, atol)
     pp = np.ascontiguousarray(np.asarray(pelvis, dtype=float).reshape(-1, 3).T)
     with np.errstate(divide="ignore", invalid="ignore"):  # degenerate rows are redone
-        axes, reach = _legs(plan, pp)
-        ok, trig = _limits(plan, axes)
+        c, s, reach = _legs(plan, pp)
+        ok, trig = _limits(plan, c, s)
         feasible = (reach & ok).all(0)
-        pos = body_positions(plan.body, pp, _world(trig))
+        table, pos = body_positions(plan.body, pp, _world(trig))
         err, inside = balance(plan.body, pp, pos)
-        return muscle_cosines(plan.body, pp, pos), err, inside, feasible
+        return muscle_cosines(plan.body, table), err, inside, feasible
 
 
 def _general(character, pelvis, stance, atol):
