@@ -60,20 +60,23 @@ def _matvec(a, v):
     return [_dot(a[3 * i : 3 * i + 3], v) for i in range(3)]
 
 
-def _euler(ca, sa, cb, sb, cc, sc):
-    """:func:`jumplab.rotations.euler_to_matrix` (x, then y, then z) from cosines and sines."""
-    sasb, casb = _mul(sa, sb), _mul(ca, sb)
-    return [
-        _mul(cb, cc),
-        -_mul(cb, sc),
-        sb,
-        _add(_mul(sasb, cc), _mul(ca, sc)),
-        _sub(_mul(ca, cc), _mul(sasb, sc)),
-        -_mul(sa, cb),
-        _sub(_mul(sa, sc), _mul(casb, cc)),
-        _add(_mul(casb, sc), _mul(sa, cc)),
-        _mul(ca, cb),
-    ]
+def _euler(ca, sa, cb, sb, cc, sc, cols=(0, 1, 2)):
+    """:func:`jumplab.rotations.euler_to_matrix` (x, then y, then z) from cosines and sines:
+    the entries of the columns ``cols`` (the others None)."""
+    e = [None] * 9
+    if 0 in cols or 1 in cols:
+        sasb, casb = _mul(sa, sb), _mul(ca, sb)
+    if 0 in cols:
+        e[0] = _mul(cb, cc)
+        e[3] = _add(_mul(sasb, cc), _mul(ca, sc))
+        e[6] = _sub(_mul(sa, sc), _mul(casb, cc))
+    if 1 in cols:
+        e[1] = -_mul(cb, sc)
+        e[4] = _sub(_mul(ca, cc), _mul(sasb, sc))
+        e[7] = _add(_mul(casb, sc), _mul(sa, cc))
+    if 2 in cols:
+        e[2], e[5], e[8] = sb, -_mul(sa, cb), _mul(ca, cb)
+    return e
 
 
 def _clip(x, lo, hi, out=None):

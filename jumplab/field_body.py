@@ -65,6 +65,11 @@ class BodyPlan:
                 rotated.append((j, p, src[p]))
             src[j] = role.get(j, src[p])
         self.groups, self.column = self._pair(skel, rotated)
+        #: the columns of each rotation that turn an offset (the others are not needed)
+        self.columns = {
+            r: {k for g in self.groups if g.rot == r for k in range(3) if not _is_zero(g.offset[k])}
+            for r in ("hip", "knee", "ankle")
+        }
         m = [float(v) for v in skel.masses]
         self.m_fixed = sum(m[j] for j in self.fixed)
         self.f_fixed = np.array(
@@ -156,15 +161,24 @@ class BodyPlan:
         return pairs
 
 
-def _turn(rot, o):
+def _is_zero(x):
+    return type(x) is float and x == 0.0
+
+
+def _turn(rot, o, memo):
     """``rot @ o`` for an offset ``o`` (3 components): (3, 2, N), or None if it is 0.
 
     ``rot`` is (3, 3, 2, N) or a list of 9. The products by zero components of ``o`` are
     skipped and the others summed in order, as :func:`_dot` does; a column of ``rot``
-    with a constant entry goes through :func:`_dot` itself."""
+    with a constant entry goes through :func:`_dot` itself. ``memo`` keeps the products of
+    a column by a float (joints below the ankle share their offsets' y)."""
     t = None
     for k in range(3):
-        if type(o[k]) is float and o[k] == 0.0:
+        if _is_zero(o[k]):
+            continue
+        if type(o[k]) is float and (id(rot), k, o[k]) in memo:
+            p = memo[id(rot), k, o[k]]
+            t = p if t is None else t + p
             continue
         if isinstance(rot, np.ndarray):
             col = rot[:, k]
@@ -174,7 +188,10 @@ def _turn(rot, o):
             rows = [_dot(rot[3 * i : 3 * i + 3], o) for i in range(3)]
             shape = np.broadcast_shapes(*(np.shape(r) for r in rows))
             return np.array([np.broadcast_to(r, shape) for r in rows])
-        t = col * o[k] if t is None else t + col * o[k]
+        p = col * o[k]
+        if type(o[k]) is float:
+            memo[id(rot), k, o[k]] = p
+        t = p if t is None else t + p
     return t
 
 
@@ -187,10 +204,10 @@ def body_positions(plan, pp, world):
     f = plan.fixed_used.shape[1]
     table = np.empty((3, f + 2 * len(plan.groups), pp.shape[1]))
     np.add(pp[:, None, :], plan.fixed_used, out=table[:, :f])
-    pos = []
+    pos, memo = [], {}
     for n, g in enumerate(plan.groups):
         base = pp[:, None, :] + g.fixed_parent if g.parent is None else pos[g.parent]
-        t = _turn(world[g.rot], g.offset)
+        t = _turn(world[g.rot], g.offset, memo)
         slot = table[:, f + 2 * n : f + 2 * n + 2]
         pos.append(_copy(base, slot) if t is None else np.add(base, t, out=slot))
     return table, pos

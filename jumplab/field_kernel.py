@@ -139,7 +139,7 @@ def field_plan(character, stance, atol=1e-9):
     key = (
         tuple(sorted(skel.index.items())),
         *(a.tobytes() for a in (skel.parents, skel.offsets, skel.limits, skel.masses)),
-        np.asarray(character.muscle_indices()).tobytes(),
+        character._springs[0].tobytes(),  # (muscle_indices(), cached: the muscles are frozen)
         float(character.foot_width),
         *(stance.ankle[s].tobytes() + stance.foot_rotation[s].tobytes() for s in "lr"),
         float(atol),
@@ -312,34 +312,19 @@ def _limits(plan, c, s):
     ok = ~(lower[0] | upper[0]).any(0) & plan.const_ok
     for edge, moved in ((plan.lower, lower[1]), (plan.upper, upper[1])):
         if moved.any():
-            mask = _mask(moved)
-            _select(c, edge[0][1], mask)
-            _select(s, edge[1][1], mask)
+            np.copyto(c, edge[0][1], where=moved)
+            np.copyto(s, edge[1][1], where=moved)
     trig = list(plan.const_trig)
     for n, i in enumerate(plan.varying):
         trig[i] = (c[n], s[n])
     return ok, trig
 
 
-def _mask(where):
-    """All 64 bits set where ``where``, none elsewhere (int64)."""
-    mask = where.astype(np.int64)
-    return np.negative(mask, out=mask)
-
-
-def _select(x, value, mask):
-    """``x[mask] = value`` (broadcast) in place, bit for bit: x ^= (x ^ value) & mask.
-    (np.copyto with where= takes 3 times as long on these masks.)"""
-    bits = x.view(np.int64)
-    t = np.bitwise_xor(bits, value.view(np.int64))
-    t &= mask
-    np.bitwise_xor(bits, t, out=bits)
-
-
-def _world(trig):
+def _world(trig, cols=range(3)):
     """World rotations of the clipped hip, knee and ankle (lists of 9, the ankle's (3, 3, 2,
     N)): the ankle's product has no constant entry, so it is one stacked product, summed
-    in the same order as :func:`_dot`."""
+    in the same order as :func:`_dot`, of the ankle's columns ``cols`` (what the joints
+    below the ankle turn: the others are left unset)."""
     k = None
     if all(_is(trig[i][0], 1.0) and _is(trig[i][1], 0.0) for i in _CONSTANT):
         k = np.empty((9, *trig[0][0].shape))
@@ -347,14 +332,17 @@ def _world(trig):
     else:  # a limit keeps a yaw or roll off 0
         hip = _euler(*trig[0], *trig[1], *trig[2])
         knee = _matmul(hip, _euler(*trig[3], *trig[4], *trig[5]))
-    ank = _euler(*trig[6], *trig[7], *trig[8])
-    if any(type(x) is float for x in knee + ank):
+    if any(type(x) is float for x in knee):
+        ank = _euler(*trig[6], *trig[7], *trig[8])
         return {"hip": hip, "knee": knee, "ankle": _matmul(knee, ank)}
+    j = slice(min(cols, default=0), max(cols, default=0) + 1)
+    ank = _euler(*trig[6], *trig[7], *trig[8], range(3)[j])
     a = (np.array(knee) if k is None else k).reshape(3, 3, *knee[0].shape)
-    b = np.array(ank).reshape(3, 3, *ank[0].shape)
-    w = a[:, 0, None] * b[0]  # row i of the product: sum over k of a[i, k] b[k, :]
-    w += a[:, 1, None] * b[1]
-    w += a[:, 2, None] * b[2]
+    b = np.array([ank[3 * i : 3 * i + 3][j] for i in range(3)])
+    w = np.empty_like(a)
+    wj = np.multiply(a[:, 0, None], b[0], out=w[:, j])  # row i: sum over k of a[i, k] b[k, j]
+    wj += a[:, 1, None] * b[1]
+    wj += a[:, 2, None] * b[2]
     return {"hip": hip, "knee": a, "ankle": w}
 
 
@@ -388,7 +376,7 @@ def field_measures(character, pelvis, stance, atol=1e-9):
         c, s, reach = _legs(plan, pp)
         ok, trig = _limits(plan, c, s)
         feasible = (reach & ok).all(0)
-        table, pos = body_positions(plan.body, pp, _world(trig))
+        table, pos = body_positions(plan.body, pp, _world(trig, plan.body.columns["ankle"]))
         err, inside = balance(plan.body, pp, pos)
         return muscle_cosines(plan.body, table), err, inside, feasible
 
