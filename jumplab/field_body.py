@@ -306,13 +306,16 @@ def balance(plan, pp, pos):
         centre = moment / (6 * area)
     err = np.empty((pp.shape[1], 2))
     np.subtract(com, centre, out=err.T)
-    return err, _inside(com, xz, nxt)
+    return err, _inside(com, ring)
 
 
-def _inside(com, xz, nxt):
-    """balance.inside_polygon (even-odd crossings) of the CoM in the quad ``xz`` (2, 4, N)."""
+def _inside(com, ring):
+    """balance.inside_polygon (even-odd crossings) of the CoM in the quad ``ring`` (2, 5,
+    N; the first corner again last)."""
     px, pz = com
-    (x0, z0), (x1, z1) = xz, nxt
+    x0, z0 = ring[:, :4]
+    step = ring[:, 1:] - ring[:, :4]  # (x1 - x0, z1 - z0) of every edge
     # where z1 == z0 the edge is not crossed whatever x_cross is (inf or NaN here)
-    x_cross = x0 + (pz - z0) * (x1 - x0) / (z1 - z0)
-    return np.logical_xor.reduce(((z0 > pz) != (z1 > pz)) & (px < x_cross), axis=0)
+    x_cross = x0 + (pz - z0) * step[0] / step[1]
+    above = ring[1] > pz
+    return np.logical_xor.reduce((above[:4] != above[1:]) & (px < x_cross), axis=0)

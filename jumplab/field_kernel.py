@@ -171,7 +171,7 @@ def _two_bone(d, l1, l2, out=_NO_OUT):
     sines go into ``out`` (rows 0-2 of the stacked cos and sin, :func:`_legs`) if given."""
     d = np.asarray(d)
     c, s = out
-    d0, d1, d2 = d
+    d0 = d[0]
     dd = d * d
     cos_q = (((dd[0] + dd[1]) + dd[2]) - l1 * l1 - l2 * l2) / (2 * l1 * l2)
     reach = (cos_q <= 1 + 1e-12) & (cos_q >= -1 - 1e-12)
@@ -182,7 +182,8 @@ def _two_bone(d, l1, l2, out=_NO_OUT):
     cr = np.sqrt((1.0 - sr) * (1.0 + sr), out=c[1])  # roll in [-pi/2, pi/2]
     # pitch = atan2(d2, d1) - atan2(-l2 sin q, -w cos roll): the difference's cos and sin
     y2, x2 = -l2 * sq, -(w * cr)
-    pitch = _unit_pair(d1 * x2 + d2 * y2, d2 * x2 - d1 * y2, (c[0], s[0]))
+    by_x, by_y = d[1:] * x2, d[:0:-1] * y2  # (d1 x2, d2 x2), (d2 y2, d1 y2)
+    pitch = _unit_pair(by_x[0] + by_y[0], by_x[1] - by_y[1], (c[0], s[0]))
     return pitch, (cr, sr), (cq, sq), reach
 
 
