@@ -168,7 +168,7 @@ def _is_zero(x):
 def _turn(rot, o, memo):
     """``rot @ o`` for an offset ``o`` (3 components): (3, 2, N), or None if it is 0.
 
-    ``rot`` is (3, 3, 2, N) or a list of 9. The products by zero components of ``o`` are
+    ``rot`` is (3, 3, 2, N), column by column, or a list of 9 (row by row). The products by zero components of ``o`` are
     skipped and the others summed in order, as :func:`_dot` does; a column of ``rot``
     with a constant entry goes through :func:`_dot` itself. ``memo`` keeps the products of
     a column by a float (joints below the ankle share their offsets' y)."""
@@ -180,8 +180,8 @@ def _turn(rot, o, memo):
             p = memo[id(rot), k, o[k]]
             t = p if t is None else t + p
             continue
-        if isinstance(rot, np.ndarray):
-            col = rot[:, k]
+        if isinstance(rot, np.ndarray):  # columns first
+            col = rot[k]
         elif all(type(x) is not float for x in rot[k::3]):
             col = np.array(rot[k::3])
         else:
@@ -196,26 +196,15 @@ def _turn(rot, o, memo):
 
 
 def body_positions(plan, pp, world):
-    """The position table (3, F + 2 G, N) and every group's joints in it, (3, 2, N) each, m.
+    """Positions of every group's joints, (3, 2, N) each, m.
 
-    ``pp`` is the pelvis (3, N); ``world`` the world rotations {"hip", "knee", "ankle"}. The
-    table holds the F fixed joints the muscles use, then the groups (left, right): each is
-    written there as it is made, so that the muscles read slices of one array."""
-    f = plan.fixed_used.shape[1]
-    table = np.empty((3, f + 2 * len(plan.groups), pp.shape[1]))
-    np.add(pp[:, None, :], plan.fixed_used, out=table[:, :f])
+    ``pp`` is the pelvis (3, N); ``world`` the world rotations {"hip", "knee", "ankle"}."""
     pos, memo = [], {}
-    for n, g in enumerate(plan.groups):
+    for g in plan.groups:
         base = pp[:, None, :] + g.fixed_parent if g.parent is None else pos[g.parent]
         t = _turn(world[g.rot], g.offset, memo)
-        slot = table[:, f + 2 * n : f + 2 * n + 2]
-        pos.append(_copy(base, slot) if t is None else np.add(base, t, out=slot))
-    return table, pos
-
-
-def _copy(x, out):
-    np.copyto(out, x)
-    return out
+        pos.append(base if t is None else base + t)
+    return pos
 
 
 def _com_xz(plan, pp, pos):
@@ -231,9 +220,9 @@ def _com_xz(plan, pp, pos):
     return s / plan.m_total
 
 
-def muscle_cosines(plan, table):
-    """cos of the bone angle at every muscle (``u.v / (|u| |v|)``, in [-1, 1]), (M, N), from
-    the position table (:func:`body_positions`)."""
+def muscle_cosines(plan, pp, pos):
+    """cos of the bone angle at every muscle (``u.v / (|u| |v|)``, in [-1, 1]), (M, N)."""
+    table = np.concatenate([pp[:, None, :] + plan.fixed_used, *pos], axis=1)
     if plan.pairs is None:
         return _cosines(*_gathered(plan, table))
     n, k = table.shape[-1], len(plan.pairs)

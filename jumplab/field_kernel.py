@@ -182,8 +182,7 @@ def _two_bone(d, l1, l2, out=_NO_OUT):
     cr = np.sqrt((1.0 - sr) * (1.0 + sr), out=c[1])  # roll in [-pi/2, pi/2]
     # pitch = atan2(d2, d1) - atan2(-l2 sin q, -w cos roll): the difference's cos and sin
     y2, x2 = -l2 * sq, -(w * cr)
-    by_x, by_y = d[1:] * x2, d[:0:-1] * y2  # (d1 x2, d2 x2), (d2 y2, d1 y2)
-    pitch = _unit_pair(by_x[0] + by_y[0], by_x[1] - by_y[1], (c[0], s[0]))
+    pitch = _unit_pair(d[1] * x2 + d[2] * y2, d[2] * x2 - d[1] * y2, (c[0], s[0]))
     return pitch, (cr, sr), (cq, sq), reach
 
 
@@ -322,14 +321,15 @@ def _limits(plan, c, s):
 
 
 def _world(trig, cols=range(3)):
-    """World rotations of the clipped hip, knee and ankle (lists of 9, the ankle's (3, 3, 2,
-    N)): the ankle's product has no constant entry, so it is one stacked product, summed
-    in the same order as :func:`_dot`, of the ankle's columns ``cols`` (what the joints
-    below the ankle turn: the others are left unset)."""
+    """World rotations of the clipped hip, knee and ankle: lists of 9, or arrays (3, 3, 2,
+    N) of columns (``[k]`` is column k, contiguous: what :func:`field_body._turn` reads).
+    The ankle's product has no constant entry, so it is one stacked product, summed in the
+    same order as :func:`_dot`, of the ankle's columns ``cols`` (what the joints below the
+    ankle turn: the others are left unset)."""
     k = None
     if all(_is(trig[i][0], 1.0) and _is(trig[i][1], 0.0) for i in _CONSTANT):
-        k = np.empty((9, *trig[0][0].shape))
-        hip, knee = _hip_knee(trig[0], trig[2], trig[3], k)
+        k = np.empty((3, 3, *trig[0][0].shape))  # columns
+        hip, knee = _hip_knee(trig[0], trig[2], trig[3], [k[i % 3, i // 3] for i in range(9)])
     else:  # a limit keeps a yaw or roll off 0
         hip = _euler(*trig[0], *trig[1], *trig[2])
         knee = _matmul(hip, _euler(*trig[3], *trig[4], *trig[5]))
@@ -338,13 +338,15 @@ def _world(trig, cols=range(3)):
         return {"hip": hip, "knee": knee, "ankle": _matmul(knee, ank)}
     j = slice(min(cols, default=0), max(cols, default=0) + 1)
     ank = _euler(*trig[6], *trig[7], *trig[8], range(3)[j])
-    a = (np.array(knee) if k is None else k).reshape(3, 3, *knee[0].shape)
+    if k is None:
+        k = np.array(knee).reshape(3, 3, *knee[0].shape).transpose(1, 0, 2, 3).copy()
+    a = k.transpose(1, 0, 2, 3)  # rows
     b = np.array([ank[3 * i : 3 * i + 3][j] for i in range(3)])
-    w = np.empty_like(a)
-    wj = np.multiply(a[:, 0, None], b[0], out=w[:, j])  # row i: sum over k of a[i, k] b[k, j]
-    wj += a[:, 1, None] * b[1]
+    w = np.empty_like(k)  # columns
+    wj = np.multiply(a[:, 0, None], b[0], out=w.transpose(1, 0, 2, 3)[:, j])
+    wj += a[:, 1, None] * b[1]  # row i: sum over k of a[i, k] b[k, j]
     wj += a[:, 2, None] * b[2]
-    return {"hip": hip, "knee": a, "ankle": w}
+    return {"hip": hip, "knee": k, "ankle": w}
 
 
 def field_measures(character, pelvis, stance, atol=1e-9):
@@ -377,9 +379,9 @@ def field_measures(character, pelvis, stance, atol=1e-9):
         c, s, reach = _legs(plan, pp)
         ok, trig = _limits(plan, c, s)
         feasible = (reach & ok).all(0)
-        table, pos = body_positions(plan.body, pp, _world(trig, plan.body.columns["ankle"]))
+        pos = body_positions(plan.body, pp, _world(trig, plan.body.columns["ankle"]))
         err, inside = balance(plan.body, pp, pos)
-        return muscle_cosines(plan.body, table), err, inside, feasible
+        return muscle_cosines(plan.body, pp, pos), err, inside, feasible
 
 
 def _general(character, pelvis, stance, atol):
