@@ -136,12 +136,12 @@ def field_plan(character, stance, atol=1e-9):
     """The :class:`FieldPlan` of a character and a stance (cached), or None when the legs
     are not mirror images joint for joint."""
     skel = character.skeleton
-    key = (
-        tuple(sorted(skel.index.items())),
-        *(a.tobytes() for a in (skel.parents, skel.offsets, skel.limits, skel.masses)),
-        character._springs[0].tobytes(),  # (muscle_indices(), cached: the muscles are frozen)
+    arrays = (skel.parents, skel.offsets, skel.limits, skel.masses, character._springs[0])
+    feet = (x[s] for s in "lr" for x in (stance.ankle, stance.foot_rotation))
+    key = (  # (_springs[0]: muscle_indices(), cached, the muscles are frozen)
+        tuple(skel.index.items()),
+        b"".join([a.tobytes() for a in (*arrays, *feet)]),
         float(character.foot_width),
-        *(stance.ankle[s].tobytes() + stance.foot_rotation[s].tobytes() for s in "lr"),
         float(atol),
     )
     if key not in _PLANS:

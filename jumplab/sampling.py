@@ -72,7 +72,7 @@ _REST_CACHE: dict = {}
 def _geometry_key(character) -> tuple:
     """Everything the rest pose's joint positions and support polygon depend on."""
     sk = character.skeleton
-    names = tuple(sorted(sk.index.items()))
+    names = tuple(sk.index.items())
     return (names, sk.parents.tobytes(), sk.offsets.tobytes(), float(character.foot_width))
 
 
