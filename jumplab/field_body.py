@@ -266,15 +266,16 @@ def _outward(toe, heel, mid):
     negation is exact, so this is the old (toe_z - heel_z, heel_x - toe_x) bit for bit)."""
     d = toe - heel
     sq = d * d
-    u = d / np.sqrt(sq[1] + sq[0])  # (d_z^2 + d_x^2 in the old order)
+    n = np.sqrt(sq[1] + sq[0])  # (d_z^2 + d_x^2 in the old order)
+    u = d[0] / n, d[1] / n
     gap = mid - mid[:, ::-1]  # from the other foot's middle to this one's
     away = u[1] * gap[0] - u[0] * gap[1]
     sign = np.where(away < 0.0, -1.0, 1.0)  # np.sign with 0 -> 1
-    return u[::-1] * (sign * _SIDE)
-
-
-#: (x, z) of the side vector from (d_z, d_x) / |d|: (+1, -1).
-_SIDE = np.array([1.0, -1.0])[:, None, None]
+    # (d_z, -d_x) / |d| times the sign: the old product by sign * (1, -1), exact for +-1
+    out = np.empty_like(d)
+    np.multiply(u[1], sign, out=out[0])
+    np.multiply(u[0], -sign, out=out[1])
+    return out
 
 
 def balance(plan, pp, pos):
@@ -291,8 +292,10 @@ def balance(plan, pp, pos):
     xz, nxt = ring[:, :4], ring[:, 1:]
     cross = xz[0] * nxt[1] - nxt[0] * xz[1]
     area = 0.5 * (((cross[0] + cross[1]) + cross[2]) + cross[3])
-    t = (xz + nxt) * cross
-    moment = ((t[:, 0] + t[:, 1]) + t[:, 2]) + t[:, 3]
+    moment = np.empty_like(com)
+    for i in (0, 1):  # row by row: contiguous operands
+        t = (xz[i] + nxt[i]) * cross
+        np.add((t[0] + t[1]) + t[2], t[3], out=moment[i])
     degenerate = np.abs(area) < 1e-15
     if degenerate.any():
         mean = (((xz[:, 0] + xz[:, 1]) + xz[:, 2]) + xz[:, 3]) / 4
@@ -309,8 +312,7 @@ def _inside(com, ring):
     N; the first corner again last)."""
     px, pz = com
     x0, z0 = ring[:, :4]
-    step = ring[:, 1:] - ring[:, :4]  # (x1 - x0, z1 - z0) of every edge
     # where z1 == z0 the edge is not crossed whatever x_cross is (inf or NaN here)
-    x_cross = x0 + (pz - z0) * step[0] / step[1]
+    x_cross = x0 + (pz - z0) * (ring[0, 1:] - x0) / (ring[1, 1:] - z0)
     above = ring[1] > pz
     return np.logical_xor.reduce((above[:4] != above[1:]) & (px < x_cross), axis=0)
