@@ -174,7 +174,7 @@ def _two_bone(d, l1, l2, out=_NO_OUT):
     d0 = d[0]
     dd = d * d
     cos_q = (((dd[0] + dd[1]) + dd[2]) - l1 * l1 - l2 * l2) / (2 * l1 * l2)
-    reach = (cos_q <= 1 + 1e-12) & (cos_q >= -1 - 1e-12)
+    reach = np.abs(cos_q) <= 1 + 1e-12  # -1 - 1e-12 <= cos_q <= 1 + 1e-12, exactly
     cq = _clip(cos_q, -1.0, 1.0, c[2])  # cos(arccos c) = c
     sq = np.sqrt((1.0 - cq) * (1.0 + cq), out=s[2])  # q in [0, pi]
     w = l1 + l2 * cq
@@ -195,17 +195,17 @@ def _hip_knee(pitch, roll, q, out=None):
     k = [None] * 9 if out is None else list(out)
     h3, h6 = np.multiply(ca, sc, out=k[3]), np.multiply(sa, sc, out=k[6])
     hip = [cc, -sc, 0.0, h3, ca * cc, -sa, h6, sa * cc, ca]
-    msq = -sq
+    # the knee's -sin q entries: x (-sq) + y = y - x sq and (-sc)(-sq) = sc sq, exactly
     knee = [
         cc if out is None else _copy(cc, out[0]),
         np.multiply(hip[1], cq, out=k[1]),
-        np.multiply(hip[1], msq, out=k[2]),
+        np.multiply(sc, sq, out=k[2]),
         h3,
         _madd(hip[4], cq, hip[5], sq, k[4]),
-        _madd(hip[4], msq, hip[5], cq, k[5]),
+        _msub(hip[5], cq, hip[4], sq, k[5]),
         h6,
         _madd(hip[7], cq, ca, sq, k[7]),
-        _madd(hip[7], msq, ca, cq, k[8]),
+        _msub(ca, cq, hip[7], sq, k[8]),
     ]
     return hip, knee
 
@@ -215,13 +215,20 @@ def _shank(pitch, roll, q):
     that :func:`_ankle` reads with the feet's rotation the identity."""
     (ca, sa), (cc, sc), (cq, sq) = pitch, roll, q
     h7 = sa * cc
-    return [cc, None, None, ca * sc, None, None, sa * sc, h7 * cq + ca * sq, h7 * -sq + ca * cq]
+    return [cc, None, None, ca * sc, None, None, sa * sc, h7 * cq + ca * sq, ca * cq - h7 * sq]
 
 
 def _madd(a, b, c, d, out):
     """``a * b + c * d`` (into ``out`` if given)."""
     t = np.multiply(a, b, out=out)
     t += c * d
+    return t
+
+
+def _msub(a, b, c, d, out):
+    """``a * b - c * d`` (into ``out`` if given)."""
+    t = np.multiply(a, b, out=out)
+    t -= c * d
     return t
 
 
@@ -309,7 +316,9 @@ def _limits(plan, c, s):
         lo, hi = plan.bounds[:, i, li, 0]
         lower[0, i, li], upper[0, i, li] = ~(x >= lo - plan.atol), ~(x <= hi + plan.atol)
         lower[1, i, li], upper[1, i, li] = x < lo, x > hi
-    ok = ~(lower[0] | upper[0]).any(0) & plan.const_ok
+    ok = ~(lower[0] | upper[0]).any(0)
+    if not plan.const_ok.all():  # a limit excludes 0 from hip yaw, knee yaw or roll
+        ok &= plan.const_ok
     for edge, moved in ((plan.lower, lower[1]), (plan.upper, upper[1])):
         if moved.any():
             np.copyto(c, edge[0][1], where=moved)
