@@ -214,9 +214,10 @@ def bench_sample_field(sizes=(10, 20, 30, 40), n_loop=200, out=sys.stdout):
         file=out,
     )
     for g in sizes:
-        times[g], cpu[g], field = _best_wall_cpu(
-            lambda g=g: energy_field(ch, grid=g), 3 if g <= 30 else 2
-        )
+        # best of more calls where a call is short (10^3: 1 ms), so that a busy machine's
+        # interruptions do not make the number
+        repeat = 20 if g <= 10 else 3 if g <= 30 else 2
+        times[g], cpu[g], field = _best_wall_cpu(lambda g=g: energy_field(ch, grid=g), repeat)
         print(
             f"[field] {g}^3 = {g**3} samples: {times[g] * 1e3:.1f} ms "
             f"({times[g] / g**3 * 1e6:.2f} us/sample; CPU time of this process "

@@ -27,11 +27,18 @@ general path's to rounding (about 1e-15 relative; tests/test_field_kernel.py che
 itself hangs on a rounding error (an angle on its +-pi branch cut, gimbal lock) are
 redone with its own arithmetic.
 
-Cost (``python -m jumplab.bench``, CPU time on this shared 2-core machine): a block's
-fixed cost (the time of a block of 10 samples) is about 0.45-0.5 ms (session 4's per-leg,
-per-component pass: 1.3-1.4 ms); then about 0.6-0.7 us a sample. Blocks of
-``sampling.CHUNK`` samples keep the working set small, and :func:`_settle_allocator`
-spares the page faults of memory handed back and asked for again.
+Cost (``python -m jumplab.bench``, CPU time on this shared 2-core machine): a field's
+fixed cost (the time of 2^3 samples) is about 0.5 ms, some 300 numpy calls (session 6:
+0.62-0.67 ms; session 4's per-leg, per-component pass: 1.3-1.4 ms); then about 0.5-0.6 us
+a sample. The fixed cost is numpy's per call, so the pass keeps calls few and cheap: an
+operand that is not contiguous (a strided view, a broadcast constant) sends numpy through
+its general iterator, about 2 us more a call than its fast path, so rows are taken one
+by one where a view of several would be strided, results are written where the next step
+reads them (``out=``, no stacking), rotations are stored column by column (what the
+joints below turn), and what no output needs (the ankle's unused column, the knee
+entries the flat feet never read) is not computed. Blocks of ``sampling.CHUNK`` samples
+keep the working set small, and :func:`_settle_allocator` spares the page faults of
+memory handed back and asked for again.
 """
 
 from __future__ import annotations

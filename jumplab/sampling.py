@@ -447,7 +447,7 @@ def _pelvis_grid(lo, hi, g):
     return _REST_CACHE[key].copy()
 
 
-#: Samples per block: every block is one vectorized computation (about 0.45-0.5 ms of fixed
+#: Samples per block: every block is one vectorized computation (about 0.5 ms of fixed
 #: cost, see :mod:`jumplab.field_kernel`). Blocks keep the working arrays (stacked
 #: (6, 2, N) and (3, 3, 2, N)) in the 2nd-level cache (CPU a sample at 20^3-40^3, load
 #: 5-6: blocks of 2048 0.92-0.96 us, 4096 0.75-0.82, 8192 0.66-0.87, 16384 0.82-0.89).
