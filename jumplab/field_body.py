@@ -208,22 +208,16 @@ def body_positions(plan, pp, world):
 
 
 def _com_xz(plan, pp, pos):
-    """x and z of the centre of mass, (2, N): the fixed joints, then each leg on its own.
-
-    Row by row (x, then z): a row of a (3, 2, N) array is contiguous, the x and z rows
-    together are not, and numpy's call on strided operands costs about 2 us more."""
-    com = np.empty((2, pp.shape[1]))
-    for r, i in enumerate((0, 2)):
-        s = plan.m_fixed * pp[i] + float(plan.f_fixed[r, 0])
-        legs = None
-        for g, p in zip(plan.groups, pos):
-            if g.mass is not None:
-                t = g.mass * p[i]
-                legs = t if legs is None else legs + t
-        for li in plan.leg_order:
-            s = s + legs[li]
-        np.divide(s, plan.m_total, out=com[r])
-    return com
+    """x and z of the centre of mass, (2, N): the fixed joints, then each leg on its own."""
+    s = plan.m_fixed * pp[::2] + plan.f_fixed
+    legs = None
+    for g, p in zip(plan.groups, pos):
+        if g.mass is not None:
+            t = g.mass * p[::2]
+            legs = t if legs is None else legs + t
+    for li in plan.leg_order:
+        s = s + legs[:, li]
+    return s / plan.m_total
 
 
 def muscle_cosines(plan, pp, pos):
