@@ -327,9 +327,8 @@ def _limits(plan, c, s):
     if not plan.const_ok.all():  # a limit excludes 0 from hip yaw, knee yaw or roll
         ok &= plan.const_ok
     for edge, moved in ((plan.lower, lower[1]), (plan.upper, upper[1])):
-        if moved.any():
-            np.copyto(c, edge[0][1], where=moved)
-            np.copyto(s, edge[1][1], where=moved)
+        np.copyto(c, edge[0][1], where=moved)  # (fields always clip some: no any() first)
+        np.copyto(s, edge[1][1], where=moved)
     trig = list(plan.const_trig)
     for n, i in enumerate(plan.varying):
         trig[i] = (c[n], s[n])

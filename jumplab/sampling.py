@@ -519,7 +519,9 @@ def _spring_energy_t(character, cosines):
     util, me = np.empty((n, len(k))), np.empty((n, len(k)))
     u = np.multiply(0.5, np.add(1.0, cosines), out=util.T)
     e = np.multiply(k, u, out=me.T)
-    energy = e[0].copy()
-    for row in e[1:]:
+    if len(e) < 2:
+        return me.sum(-1), me, util
+    energy = e[0] + e[1]
+    for row in e[2:]:
         energy += row
     return energy, me, util
