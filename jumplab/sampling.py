@@ -512,9 +512,8 @@ def _spring_energy_t(character, cosines):
     """(energy (N,), muscle energy (N, M), utilization (N, M)) from the cosines (M, N), J:
     :func:`_spring_energy` of ``(1 + cos) / 2``, muscle by muscle (rows of N, a few numpy
     calls instead of many small ones) and written transposed. The energy is the muscles'
-    sum left to right, which is how ``sum(-1)`` of (N, M) adds them for M < 8 (numpy runs that
-    reduction across the samples, one muscle after the other: every byte of the 475 field
-    arrays compared is the same; from 8 on it sums pairwise), else ``sum(-1)`` itself."""
+    sum left to right, the bits of numpy's ``sum(-1)`` of (N, M) for M < 8 (checked on the
+    475 field arrays and on random rows; from 8 on numpy sums pairwise: ``sum(-1)`` itself)."""
     k = np.array([2.0 * mu.k * mu.r * mu.r for mu in character.muscles])[:, None]
     n = cosines.shape[1]
     util, me = np.empty((n, len(k))), np.empty((n, len(k)))
