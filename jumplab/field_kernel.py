@@ -80,6 +80,12 @@ class FieldPlan:
             self.foot = None  # flat feet: _matmul by it would skip every product
         self._limits(skel.limits[legs], atol)  # (joint, leg, axis, lo/hi)
         self.body = BodyPlan(character, legs)
+        # hip yaw, knee yaw and roll at 0 (limits allow it): the hip and knee written out
+        self.flat = all(
+            _is(x, v) for i in _CONSTANT for x, v in zip(self.const_trig[i], (1.0, 0.0))
+        )
+        cols = self.body.columns["ankle"]  # the ankle's columns the joints below it turn
+        self.ankle_cols = slice(min(cols, default=0), max(cols, default=0) + 1)
 
     def _limits(self, lim, atol):
         self.varying, ok, trig = _VARYING, np.ones((2, 1), dtype=bool), [None] * 9
@@ -335,26 +341,24 @@ def _limits(plan, c, s):
     return ok, trig
 
 
-def _world(trig, cols=range(3)):
+def _world(plan, trig):
     """World rotations of the clipped hip, knee and ankle: lists of 9, or arrays (3, 3, 2,
     N) of columns (``[k]`` is column k, contiguous: what :func:`field_body._turn` reads).
     The ankle's product has no constant entry, so it is one stacked product, summed in the
-    same order as :func:`_dot`, of the ankle's columns ``cols`` (what the joints below the
-    ankle turn: the others are left unset)."""
-    k = None
-    if all(_is(trig[i][0], 1.0) and _is(trig[i][1], 0.0) for i in _CONSTANT):
+    same order as :func:`_dot`, of the ankle's columns ``plan.ankle_cols`` (what the joints
+    below the ankle turn: the others are left unset)."""
+    if plan.flat:
         k = np.empty((3, 3, *trig[0][0].shape))  # columns
-        hip, knee = _hip_knee(trig[0], trig[2], trig[3], [k[i % 3, i // 3] for i in range(9)])
+        hip, _ = _hip_knee(trig[0], trig[2], trig[3], [k[i % 3, i // 3] for i in range(9)])
     else:  # a limit keeps a yaw or roll off 0
         hip = _euler(*trig[0], *trig[1], *trig[2])
         knee = _matmul(hip, _euler(*trig[3], *trig[4], *trig[5]))
-    if any(type(x) is float for x in knee):
-        ank = _euler(*trig[6], *trig[7], *trig[8])
-        return {"hip": hip, "knee": knee, "ankle": _matmul(knee, ank)}
-    j = slice(min(cols, default=0), max(cols, default=0) + 1)
-    ank = _euler(*trig[6], *trig[7], *trig[8], range(3)[j])
-    if k is None:
+        if any(type(x) is float for x in knee):
+            ank = _euler(*trig[6], *trig[7], *trig[8])
+            return {"hip": hip, "knee": knee, "ankle": _matmul(knee, ank)}
         k = np.array(knee).reshape(3, 3, *knee[0].shape).transpose(1, 0, 2, 3).copy()
+    j = plan.ankle_cols
+    ank = _euler(*trig[6], *trig[7], *trig[8], range(3)[j])
     a = k.transpose(1, 0, 2, 3)  # rows
     b = np.array([ank[3 * i : 3 * i + 3][j] for i in range(3)])
     w = np.empty_like(k)  # columns
@@ -394,7 +398,7 @@ def field_measures(character, pelvis, stance, atol=1e-9):
         c, s, reach = _legs(plan, pp)
         ok, trig = _limits(plan, c, s)
         feasible = (reach & ok).all(0)
-        pos = body_positions(plan.body, pp, _world(trig, plan.body.columns["ankle"]))
+        pos = body_positions(plan.body, pp, _world(plan, trig))
         err, inside = balance(plan.body, pp, pos)
         return muscle_cosines(plan.body, pp, pos), err, inside, feasible
 
