@@ -168,10 +168,11 @@ def _is_zero(x):
 def _turn(rot, o, memo):
     """``rot @ o`` for an offset ``o`` (3 components): (3, 2, N), or None if it is 0.
 
-    ``rot`` is (3, 3, 2, N), column by column, or a list of 9 (row by row). The products by zero components of ``o`` are
-    skipped and the others summed in order, as :func:`_dot` does; a column of ``rot``
-    with a constant entry goes through :func:`_dot` itself. ``memo`` keeps the products of
-    a column by a float (joints below the ankle share their offsets' y)."""
+    ``rot`` is (3, 3, 2, N), column by column, or a list of 9 (row by row). The products
+    by zero components of ``o`` are skipped and the others summed in order, as
+    :func:`_dot` does; a column of ``rot`` with a constant entry goes through :func:`_dot`
+    itself. ``memo`` keeps the products of a column by a float (the joints below the
+    ankle share their offsets' y)."""
     t = None
     for k in range(3):
         if _is_zero(o[k]):
