@@ -56,9 +56,13 @@ from .rotations import euler_to_matrix, matrix_to_euler
 __all__ = ["field_measures", "field_plan"]
 
 #: The nine Euler axes (hip, knee, ankle; x, y, z): the hip's yaw and the knee's yaw and
-#: roll are 0 in every sample, the other six vary.
-_VARYING = (0, 2, 3, 6, 7, 8)
+#: roll are 0 in every sample, the other six vary. They are stacked in this order (hip
+#: pitch, ankle pitch and roll, ankle yaw, hip roll, knee): the three angles from atan2
+#: first, as one slice, for the test of their branch cut (:func:`_legs`).
+_VARYING = (0, 6, 8, 7, 2, 3)
 _CONSTANT = (1, 4, 5)
+#: Rows of the general path's order (hip pitch, roll, knee, ankle pitch, yaw, roll).
+_GENERAL = (0, 4, 5, 1, 3, 2)
 
 
 class FieldPlan:
@@ -181,18 +185,19 @@ _NO_OUT = ([None] * 6, [None] * 6)  # numpy's out=None: a new array
 def _two_bone(d, l1, l2, out=_NO_OUT):
     """:func:`jumplab.ik.two_bone_leg` on the hip-to-ankle vectors ``d`` (3, ...): (cos,
     sin) of the hip's pitch and roll and of the knee, and reachability. The cosines and
-    sines go into ``out`` (rows 0-2 of the stacked cos and sin, :func:`_legs`) if given."""
+    sines go into ``out`` (rows 0, 4 and 5 of the stacked cos and sin, :func:`_legs`) if
+    given."""
     d = np.asarray(d)
     c, s = out
     d0 = d[0]
     dd = d * d
     cos_q = (((dd[0] + dd[1]) + dd[2]) - l1 * l1 - l2 * l2) / (2 * l1 * l2)
     reach = np.abs(cos_q) <= 1 + 1e-12  # -1 - 1e-12 <= cos_q <= 1 + 1e-12, exactly
-    cq = _clip(cos_q, -1.0, 1.0, c[2])  # cos(arccos c) = c
-    sq = np.sqrt((1.0 - cq) * (1.0 + cq), out=s[2])  # q in [0, pi]
+    cq = _clip(cos_q, -1.0, 1.0, c[5])  # cos(arccos c) = c
+    sq = np.sqrt((1.0 - cq) * (1.0 + cq), out=s[5])  # q in [0, pi]
     w = l1 + l2 * cq
-    sr = _clip(d0 / w, -1.0, 1.0, s[1])  # sin(arcsin t) = t
-    cr = np.sqrt((1.0 - sr) * (1.0 + sr), out=c[1])  # roll in [-pi/2, pi/2]
+    sr = _clip(d0 / w, -1.0, 1.0, s[4])  # sin(arcsin t) = t
+    cr = np.sqrt((1.0 - sr) * (1.0 + sr), out=c[4])  # roll in [-pi/2, pi/2]
     # pitch = atan2(d2, d1) - atan2(-l2 sin q, -w cos roll): the difference's cos and sin
     y2, x2 = -l2 * sq, -(w * cr)
     pitch = _unit_pair(d[1] * x2 + d[2] * y2, d[2] * x2 - d[1] * y2, (c[0], s[0]))
@@ -252,14 +257,14 @@ def _copy(x, out):
 
 def _ankle(shank, foot, out=_NO_OUT):
     """:func:`jumplab.rotations.matrix_to_euler` of ``shank^T foot``: (cos, sin) of pitch,
-    yaw and roll, into rows 3-5 of ``out`` if given. (``foot`` None: the identity, and
+    yaw and roll, into rows 1, 3 and 2 of ``out`` if given. (``foot`` None: the identity, and
     ``shank^T`` is the product.)"""
     c, s = out
     shank_t = [shank[3 * j + i] for i in range(3) for j in range(3)]
     r = shank_t if foot is None else _matmul(shank_t, foot)
-    sy = _clip(r[2], -1.0, 1.0, s[4])
-    yaw = (np.sqrt((1.0 - sy) * (1.0 + sy), out=c[4]), sy)
-    return _unit_pair(r[8], -r[5], (c[3], s[3])), yaw, _unit_pair(r[0], -r[1], (c[5], s[5]))
+    sy = _clip(r[2], -1.0, 1.0, s[3])
+    yaw = (np.sqrt((1.0 - sy) * (1.0 + sy), out=c[3]), sy)
+    return _unit_pair(r[8], -r[5], (c[1], s[1])), yaw, _unit_pair(r[0], -r[1], (c[2], s[2]))
 
 
 #: Closer than this to a branch cut or to gimbal lock, an angle hangs on rounding: a pitch
@@ -286,8 +291,8 @@ def _exactly(skel, pp, stance, side, rows, trig):
 
 def _legs(plan, pp):
     """(cos, sin) of the six varying Euler axes of both planted legs at once, unclipped, as
-    (6, 2, N) arrays (hip pitch, hip roll, knee, ankle pitch, yaw, roll; left, right), and
-    reachability (2, N).
+    (6, 2, N) arrays (rows in the order of ``_VARYING``; left, right), and reachability
+    (2, N).
 
     Every operation acts element by element, so each leg gets the bits it gets alone; the
     results are written into the stacked arrays as they are made."""
@@ -298,14 +303,15 @@ def _legs(plan, pp):
     shank = _shank(pitch, roll, q) if plan.foot is None else _hip_knee(pitch, roll, q)[1]
     _ankle(shank, plan.foot, (c, s))
     # NaN (no direction), an atan2 angle ~ +-pi (cos < 0, sin ~ 0) or cos yaw ~ 0
-    fine = c[4] >= _DEGENERATE
-    for i in (0, 3, 5):
-        fine &= (c[i] >= 0.0) | (np.abs(s[i]) >= _DEGENERATE)
+    cut = (c[:3] >= 0.0) | (np.abs(s[:3]) >= _DEGENERATE)  # hip pitch, ankle pitch, roll
+    fine = (c[3] >= _DEGENERATE) & cut[0]
+    fine &= cut[1]
+    fine &= cut[2]
     if not fine.all():
         for li, side in enumerate("lr"):
             rows = np.flatnonzero(~fine[li])
             if rows.size:
-                trig = [(c[i, li], s[i, li]) for i in range(6)]
+                trig = [(c[i, li], s[i, li]) for i in _GENERAL]
                 _exactly(plan.skel, pp, plan.stance, side, rows, trig)
     return c, s, reach
 
