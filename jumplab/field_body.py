@@ -65,6 +65,11 @@ class BodyPlan:
                 rotated.append((j, p, src[p]))
             src[j] = role.get(j, src[p])
         self.groups, self.column = self._pair(skel, rotated)
+        #: the columns of each rotation that turn an offset (the others are not needed)
+        self.columns = {
+            r: {k for g in self.groups if g.rot == r for k in range(3) if not _is_zero(g.offset[k])}
+            for r in ("hip", "knee", "ankle")
+        }
         m = [float(v) for v in skel.masses]
         self.m_fixed = sum(m[j] for j in self.fixed)
         self.f_fixed = np.array(
@@ -135,27 +140,59 @@ class BodyPlan:
                     [self.fixed[int(idx[m, ends])] - self.fixed[int(idx[m, 0])] for m in rows]
                 )
                 self.const.append((which, rows, vals.T[..., None]))
+        self.pairs = self._pairs(idx, (self.c, self.a, self.b))
+
+    def _pairs(self, idx, cols):
+        """Muscle m and m + M/2 as a (left, right) pair whose three joints are adjacent
+        columns of the position table: [(centre, proximal, distal first column, constant
+        u or None, constant v or None)], or None (then the table is gathered by column)."""
+        h, pairs = len(idx) // 2, []
+        const = {(w, m): vals[:, n] for w, rows, vals in self.const for n, m in enumerate(rows)}
+        for m in range(h):
+            if len(idx) != 2 * h or any(col[m + h] != col[m] + 1 for col in cols):
+                return None
+            ends = []
+            for w in "uv":
+                got = [const.get((w, m + r)) for r in (0, h)]
+                if (got[0] is None) != (got[1] is None):
+                    return None
+                ends.append(None if got[0] is None else np.stack(got, 1))  # (3, 2, 1)
+            pairs.append((*(col[m] for col in cols), *ends))
+        return pairs
 
 
-def _turn(rot, o):
+def _is_zero(x):
+    return type(x) is float and x == 0.0
+
+
+def _turn(rot, o, memo):
     """``rot @ o`` for an offset ``o`` (3 components): (3, 2, N), or None if it is 0.
 
-    ``rot`` is (3, 3, 2, N) or a list of 9. The products by zero components of ``o`` are
-    skipped and the others summed in order, as :func:`_dot` does; a column of ``rot``
-    with a constant entry goes through :func:`_dot` itself."""
+    ``rot`` is (3, 3, 2, N), column by column, or a list of 9 (row by row). The products
+    by zero components of ``o`` are skipped and the others summed in order, as
+    :func:`_dot` does; a column of ``rot`` with a constant entry goes through :func:`_dot`
+    itself. ``memo`` keeps the products of a column by a float (the joints below the
+    ankle share their offsets' y)."""
     t = None
     for k in range(3):
-        if type(o[k]) is float and o[k] == 0.0:
+        if _is_zero(o[k]):
             continue
-        if isinstance(rot, np.ndarray):
-            col = rot[:, k]
+        if type(o[k]) is float and (id(rot), k, o[k]) in memo:
+            p = memo[id(rot), k, o[k]]
+            t = p if t is None else t + p
+            continue
+        if isinstance(rot, np.ndarray):  # columns first
+            col = rot[k]
         elif all(type(x) is not float for x in rot[k::3]):
             col = np.array(rot[k::3])
         else:
             rows = [_dot(rot[3 * i : 3 * i + 3], o) for i in range(3)]
             shape = np.broadcast_shapes(*(np.shape(r) for r in rows))
             return np.array([np.broadcast_to(r, shape) for r in rows])
-        t = col * o[k] if t is None else t + col * o[k]
+        p = col * o[k]
+        if type(o[k]) is float:
+            memo[id(rot), k, o[k]] = p
+        t = p if t is None else t + p
     return t
 
 
@@ -163,10 +200,10 @@ def body_positions(plan, pp, world):
     """Positions of every group's joints, (3, 2, N) each, m.
 
     ``pp`` is the pelvis (3, N); ``world`` the world rotations {"hip", "knee", "ankle"}."""
-    pos = []
+    pos, memo = [], {}
     for g in plan.groups:
         base = pp[:, None, :] + g.fixed_parent if g.parent is None else pos[g.parent]
-        t = _turn(world[g.rot], g.offset)
+        t = _turn(world[g.rot], g.offset, memo)
         pos.append(base if t is None else base + t)
     return pos
 
@@ -187,13 +224,34 @@ def _com_xz(plan, pp, pos):
 def muscle_cosines(plan, pp, pos):
     """cos of the bone angle at every muscle (``u.v / (|u| |v|)``, in [-1, 1]), (M, N)."""
     table = np.concatenate([pp[:, None, :] + plan.fixed_used, *pos], axis=1)
+    if plan.pairs is None:
+        return _cosines(*_gathered(plan, table))
+    n, k = table.shape[-1], len(plan.pairs)
+    u, v = np.empty((3, k, 2, n)), np.empty((3, k, 2, n))
+    for p, (c, a, b, const_u, const_v) in enumerate(plan.pairs):
+        centre = table[:, c : c + 2]
+        for vec, end, const in ((u, a, const_u), (v, b, const_v)):
+            if const is None:
+                np.subtract(table[:, end : end + 2], centre, out=vec[:, p])
+            else:
+                vec[:, p] = const
+    out = np.empty((2, k, n))  # left muscles, then right: the character's order
+    _cosines(u, v, out.transpose(1, 0, 2))
+    return out.reshape(2 * k, n)
+
+
+def _gathered(plan, table):
+    """Each muscle's u and v (3, M, N), gathered from the table column by column."""
     centre = table[:, plan.c]
     vec = {"u": table[:, plan.a] - centre, "v": table[:, plan.b] - centre}
     for which, rows, vals in plan.const:
         vec[which][:, rows] = vals
-    u, v = vec["u"], vec["v"]
+    return vec["u"], vec["v"]
+
+
+def _cosines(u, v, out=None):
     uv, uu, vv = ((x[0] * y[0] + x[1] * y[1]) + x[2] * y[2] for x, y in ((u, v), (u, u), (v, v)))
-    return _clip(uv / np.sqrt(uu * vv), -1.0, 1.0)
+    return _clip(uv / np.sqrt(uu * vv), -1.0, 1.0, out)
 
 
 def _outward(toe, heel, mid):
@@ -203,35 +261,36 @@ def _outward(toe, heel, mid):
     negation is exact, so this is the old (toe_z - heel_z, heel_x - toe_x) bit for bit)."""
     d = toe - heel
     sq = d * d
-    u = d / np.sqrt(sq[1] + sq[0])  # (d_z^2 + d_x^2 in the old order)
+    n = np.sqrt(sq[1] + sq[0])  # (d_z^2 + d_x^2 in the old order)
+    u = d[0] / n, d[1] / n
     gap = mid - mid[:, ::-1]  # from the other foot's middle to this one's
     away = u[1] * gap[0] - u[0] * gap[1]
     sign = np.where(away < 0.0, -1.0, 1.0)  # np.sign with 0 -> 1
-    return u[::-1] * (sign * _SIDE)
-
-
-#: (x, z) of the side vector from (d_z, d_x) / |d|: (+1, -1).
-_SIDE = np.array([1.0, -1.0])[:, None, None]
-
-
-_NEXT = [1, 2, 3, 0]  # the polygon's next corner
+    # (d_z, -d_x) / |d| times the sign: the old product by sign * (1, -1), exact for +-1
+    out = np.empty_like(d)
+    np.multiply(u[1], sign, out=out[0])
+    np.multiply(u[0], -sign, out=out[1])
+    return out
 
 
 def balance(plan, pp, pos):
     """character_balance's ``error`` (N, 2) and ``inside`` (N,) from the joint positions."""
     com = _com_xz(plan, pp, pos)
     toe, heel = pos[plan.toe][::2], pos[plan.heel][::2]  # (x z, left right, N)
-    out = _outward(toe, heel, 0.5 * (toe + heel))
-    # corners: left toe, right toe, right heel, left heel
-    xz = (
-        np.stack([toe[:, 0], toe[:, 1], heel[:, 1], heel[:, 0]], 1)
-        + plan.half * out[:, [0, 1, 1, 0]]
-    )
-    nxt = xz[:, _NEXT]
+    side = plan.half * _outward(toe, heel, 0.5 * (toe + heel))
+    # corners: left toe, right toe, right heel, left heel, and the first again (so that
+    # the next corners are a view)
+    ring = np.empty((2, 5, pp.shape[1]))
+    np.add(toe, side, out=ring[:, :2])
+    np.add(heel[:, ::-1], side[:, ::-1], out=ring[:, 2:4])
+    ring[:, 4] = ring[:, 0]
+    xz, nxt = ring[:, :4], ring[:, 1:]
     cross = xz[0] * nxt[1] - nxt[0] * xz[1]
     area = 0.5 * (((cross[0] + cross[1]) + cross[2]) + cross[3])
-    t = (xz + nxt) * cross
-    moment = ((t[:, 0] + t[:, 1]) + t[:, 2]) + t[:, 3]
+    moment = np.empty_like(com)
+    for i in (0, 1):  # row by row: contiguous operands
+        t = (xz[i] + nxt[i]) * cross
+        np.add((t[0] + t[1]) + t[2], t[3], out=moment[i])
     degenerate = np.abs(area) < 1e-15
     if degenerate.any():
         mean = (((xz[:, 0] + xz[:, 1]) + xz[:, 2]) + xz[:, 3]) / 4
@@ -240,13 +299,15 @@ def balance(plan, pp, pos):
         centre = moment / (6 * area)
     err = np.empty((pp.shape[1], 2))
     np.subtract(com, centre, out=err.T)
-    return err, _inside(com, xz, nxt)
+    return err, _inside(com, ring)
 
 
-def _inside(com, xz, nxt):
-    """balance.inside_polygon (even-odd crossings) of the CoM in the quad ``xz`` (2, 4, N)."""
+def _inside(com, ring):
+    """balance.inside_polygon (even-odd crossings) of the CoM in the quad ``ring`` (2, 5,
+    N; the first corner again last)."""
     px, pz = com
-    (x0, z0), (x1, z1) = xz, nxt
+    x0, z0 = ring[:, :4]
     # where z1 == z0 the edge is not crossed whatever x_cross is (inf or NaN here)
-    x_cross = x0 + (pz - z0) * (x1 - x0) / (z1 - z0)
-    return np.logical_xor.reduce(((z0 > pz) != (z1 > pz)) & (px < x_cross), axis=0)
+    x_cross = x0 + (pz - z0) * (ring[0, 1:] - x0) / (ring[1, 1:] - z0)
+    above = ring[1] > pz
+    return np.logical_xor.reduce((above[:4] != above[1:]) & (px < x_cross), axis=0)

@@ -27,11 +27,18 @@ general path's to rounding (about 1e-15 relative; tests/test_field_kernel.py che
 itself hangs on a rounding error (an angle on its +-pi branch cut, gimbal lock) are
 redone with its own arithmetic.
 
-Cost (``python -m jumplab.bench``, CPU time on this shared 2-core machine): a block's
-fixed cost (the time of a block of 10 samples) is about 0.45-0.5 ms (session 4's per-leg,
-per-component pass: 1.3-1.4 ms); then about 0.6-0.7 us a sample. Blocks of
-``sampling.CHUNK`` samples keep the working set small, and :func:`_settle_allocator`
-spares the page faults of memory handed back and asked for again.
+Cost (``python -m jumplab.bench``, CPU time on this shared 2-core machine): a field's
+fixed cost (the time of 2^3 samples) is about 0.5 ms, some 300 numpy calls (session 6:
+0.62-0.67 ms; session 4's per-leg, per-component pass: 1.3-1.4 ms); then about 0.5-0.6 us
+a sample. The fixed cost is numpy's per call, so the pass keeps calls few and cheap: an
+operand that is not contiguous (a strided view, a broadcast constant) sends numpy through
+its general iterator, about 2 us more a call than its fast path, so rows are taken one
+by one where a view of several would be strided, results are written where the next step
+reads them (``out=``, no stacking), rotations are stored column by column (what the
+joints below turn), and what no output needs (the ankle's unused column, the knee
+entries the flat feet never read) is not computed. Blocks of ``sampling.CHUNK`` samples
+keep the working set small, and :func:`_settle_allocator` spares the page faults of
+memory handed back and asked for again.
 """
 
 from __future__ import annotations
@@ -49,9 +56,13 @@ from .rotations import euler_to_matrix, matrix_to_euler
 __all__ = ["field_measures", "field_plan"]
 
 #: The nine Euler axes (hip, knee, ankle; x, y, z): the hip's yaw and the knee's yaw and
-#: roll are 0 in every sample, the other six vary.
-_VARYING = (0, 2, 3, 6, 7, 8)
+#: roll are 0 in every sample, the other six vary. They are stacked in this order (hip
+#: pitch, ankle pitch and roll, ankle yaw, hip roll, knee): the three angles from atan2
+#: first, as one slice, for the test of their branch cut (:func:`_legs`).
+_VARYING = (0, 6, 8, 7, 2, 3)
 _CONSTANT = (1, 4, 5)
+#: Rows of the general path's order (hip pitch, roll, knee, ankle pitch, yaw, roll).
+_GENERAL = (0, 4, 5, 1, 3, 2)
 
 
 class FieldPlan:
@@ -69,8 +80,16 @@ class FieldPlan:
         self.foot = [
             _per_leg([stance.foot_rotation[s].reshape(-1)[e] for s in "lr"]) for e in range(9)
         ]
+        if all(_is(f, e) for f, e in zip(self.foot, np.eye(3).ravel().tolist())):
+            self.foot = None  # flat feet: _matmul by it would skip every product
         self._limits(skel.limits[legs], atol)  # (joint, leg, axis, lo/hi)
         self.body = BodyPlan(character, legs)
+        # hip yaw, knee yaw and roll at 0 (limits allow it): the hip and knee written out
+        self.flat = all(
+            _is(x, v) for i in _CONSTANT for x, v in zip(self.const_trig[i], (1.0, 0.0))
+        )
+        cols = self.body.columns["ankle"]  # the ankle's columns the joints below it turn
+        self.ankle_cols = slice(min(cols, default=0), max(cols, default=0) + 1)
 
     def _limits(self, lim, atol):
         self.varying, ok, trig = _VARYING, np.ones((2, 1), dtype=bool), [None] * 9
@@ -134,12 +153,12 @@ def field_plan(character, stance, atol=1e-9):
     """The :class:`FieldPlan` of a character and a stance (cached), or None when the legs
     are not mirror images joint for joint."""
     skel = character.skeleton
-    key = (
-        tuple(sorted(skel.index.items())),
-        *(a.tobytes() for a in (skel.parents, skel.offsets, skel.limits, skel.masses)),
-        np.asarray(character.muscle_indices()).tobytes(),
+    arrays = (skel.parents, skel.offsets, skel.limits, skel.masses, character._springs[0])
+    feet = (x[s] for s in "lr" for x in (stance.ankle, stance.foot_rotation))
+    key = (  # (_springs[0]: muscle_indices(), cached, the muscles are frozen)
+        tuple(skel.index.items()),
+        b"".join([a.tobytes() for a in (*arrays, *feet)]),
         float(character.foot_width),
-        *(stance.ankle[s].tobytes() + stance.foot_rotation[s].tobytes() for s in "lr"),
         float(atol),
     )
     if key not in _PLANS:
@@ -153,60 +172,99 @@ def field_plan(character, stance, atol=1e-9):
     return _PLANS[key]
 
 
-def _unit_pair(x, y):
+def _unit_pair(x, y, out=(None, None)):
     """(cos, sin) of ``atan2(y, x)`` (NaN where x = y = 0: those rows are redone, see
-    :func:`_exactly`)."""
+    :func:`_exactly`), into ``out`` if given."""
     n = np.sqrt(x * x + y * y)
-    return x / n, y / n
+    return np.divide(x, n, out=out[0]), np.divide(y, n, out=out[1])
 
 
-def _two_bone(d, l1, l2):
+_NO_OUT = ([None] * 6, [None] * 6)  # numpy's out=None: a new array
+
+
+def _two_bone(d, l1, l2, out=_NO_OUT):
     """:func:`jumplab.ik.two_bone_leg` on the hip-to-ankle vectors ``d`` (3, ...): (cos,
-    sin) of the hip's pitch and roll and of the knee, and reachability."""
+    sin) of the hip's pitch and roll and of the knee, and reachability. The cosines and
+    sines go into ``out`` (rows 0, 4 and 5 of the stacked cos and sin, :func:`_legs`) if
+    given."""
     d = np.asarray(d)
-    d0, d1, d2 = d
+    c, s = out
+    d0 = d[0]
     dd = d * d
     cos_q = (((dd[0] + dd[1]) + dd[2]) - l1 * l1 - l2 * l2) / (2 * l1 * l2)
-    reach = (cos_q <= 1 + 1e-12) & (cos_q >= -1 - 1e-12)
-    cq = _clip(cos_q, -1.0, 1.0)  # cos(arccos c) = c
-    sq = np.sqrt((1.0 - cq) * (1.0 + cq))  # q in [0, pi]
+    reach = np.abs(cos_q) <= 1 + 1e-12  # -1 - 1e-12 <= cos_q <= 1 + 1e-12, exactly
+    cq = _clip(cos_q, -1.0, 1.0, c[5])  # cos(arccos c) = c
+    sq = np.sqrt((1.0 - cq) * (1.0 + cq), out=s[5])  # q in [0, pi]
     w = l1 + l2 * cq
-    sr = _clip(d0 / w, -1.0, 1.0)  # sin(arcsin t) = t
-    cr = np.sqrt((1.0 - sr) * (1.0 + sr))  # roll in [-pi/2, pi/2]
+    sr = _clip(d0 / w, -1.0, 1.0, s[4])  # sin(arcsin t) = t
+    cr = np.sqrt((1.0 - sr) * (1.0 + sr), out=c[4])  # roll in [-pi/2, pi/2]
     # pitch = atan2(d2, d1) - atan2(-l2 sin q, -w cos roll): the difference's cos and sin
     y2, x2 = -l2 * sq, -(w * cr)
-    return _unit_pair(d1 * x2 + d2 * y2, d2 * x2 - d1 * y2), (cr, sr), (cq, sq), reach
+    pitch = _unit_pair(d[1] * x2 + d[2] * y2, d[2] * x2 - d[1] * y2, (c[0], s[0]))
+    return pitch, (cr, sr), (cq, sq), reach
 
 
-def _hip_knee(pitch, roll, q):
+def _hip_knee(pitch, roll, q, out=None):
     """The hip's rotation (pitch, no yaw, roll) and its product with the knee's (pitch
     only): :func:`_matmul` of the two :func:`_euler` matrices, written out (the products by
-    their constant 0 and 1 entries skipped as there, in the same order)."""
+    their constant 0 and 1 entries skipped as there, in the same order). The knee's nine
+    entries go into ``out`` (9, ...) if given."""
     (ca, sa), (cc, sc), (cq, sq) = pitch, roll, q
-    hip = [cc, -sc, 0.0, ca * sc, ca * cc, -sa, sa * sc, sa * cc, ca]
-    msq = -sq
+    k = [None] * 9 if out is None else list(out)
+    h3, h6 = np.multiply(ca, sc, out=k[3]), np.multiply(sa, sc, out=k[6])
+    hip = [cc, -sc, 0.0, h3, ca * cc, -sa, h6, sa * cc, ca]
+    # the knee's -sin q entries: x (-sq) + y = y - x sq and (-sc)(-sq) = sc sq, exactly
     knee = [
-        cc,
-        hip[1] * cq,
-        hip[1] * msq,
-        hip[3],
-        hip[4] * cq + hip[5] * sq,
-        hip[4] * msq + hip[5] * cq,
-        hip[6],
-        hip[7] * cq + ca * sq,
-        hip[7] * msq + ca * cq,
+        cc if out is None else _copy(cc, out[0]),
+        np.multiply(hip[1], cq, out=k[1]),
+        np.multiply(sc, sq, out=k[2]),
+        h3,
+        _madd(hip[4], cq, hip[5], sq, k[4]),
+        _msub(hip[5], cq, hip[4], sq, k[5]),
+        h6,
+        _madd(hip[7], cq, ca, sq, k[7]),
+        _msub(ca, cq, hip[7], sq, k[8]),
     ]
     return hip, knee
 
 
-def _ankle(shank, foot):
+def _shank(pitch, roll, q):
+    """The entries 0, 3, 6, 7 and 8 of :func:`_hip_knee`'s knee (the others None): all
+    that :func:`_ankle` reads with the feet's rotation the identity."""
+    (ca, sa), (cc, sc), (cq, sq) = pitch, roll, q
+    h7 = sa * cc
+    return [cc, None, None, ca * sc, None, None, sa * sc, h7 * cq + ca * sq, ca * cq - h7 * sq]
+
+
+def _madd(a, b, c, d, out):
+    """``a * b + c * d`` (into ``out`` if given)."""
+    t = np.multiply(a, b, out=out)
+    t += c * d
+    return t
+
+
+def _msub(a, b, c, d, out):
+    """``a * b - c * d`` (into ``out`` if given)."""
+    t = np.multiply(a, b, out=out)
+    t -= c * d
+    return t
+
+
+def _copy(x, out):
+    np.copyto(out, x)
+    return out
+
+
+def _ankle(shank, foot, out=_NO_OUT):
     """:func:`jumplab.rotations.matrix_to_euler` of ``shank^T foot``: (cos, sin) of pitch,
-    yaw and roll. (With the feet's rotation the identity, :func:`_matmul` by it is the
-    transpose: every product is by 0 or 1.)"""
+    yaw and roll, into rows 1, 3 and 2 of ``out`` if given. (``foot`` None: the identity, and
+    ``shank^T`` is the product.)"""
+    c, s = out
     shank_t = [shank[3 * j + i] for i in range(3) for j in range(3)]
     r = shank_t if foot is None else _matmul(shank_t, foot)
-    sy = _clip(r[2], -1.0, 1.0)
-    return _unit_pair(r[8], -r[5]), (np.sqrt((1.0 - sy) * (1.0 + sy)), sy), _unit_pair(r[0], -r[1])
+    sy = _clip(r[2], -1.0, 1.0, s[3])
+    yaw = (np.sqrt((1.0 - sy) * (1.0 + sy), out=c[3]), sy)
+    return _unit_pair(r[8], -r[5], (c[1], s[1])), yaw, _unit_pair(r[0], -r[1], (c[2], s[2]))
 
 
 #: Closer than this to a branch cut or to gimbal lock, an angle hangs on rounding: a pitch
@@ -232,40 +290,43 @@ def _exactly(skel, pp, stance, side, rows, trig):
 
 
 def _legs(plan, pp):
-    """(cos, sin) of the nine Euler axes (hip, knee, ankle) of both planted legs at once,
-    unclipped, as (2, N) arrays (left, right) or constants, and reachability (2, N).
+    """(cos, sin) of the six varying Euler axes of both planted legs at once, unclipped, as
+    (6, 2, N) arrays (rows in the order of ``_VARYING``; left, right), and reachability
+    (2, N).
 
-    Every operation acts element by element, so each leg gets the bits it gets alone."""
+    Every operation acts element by element, so each leg gets the bits it gets alone; the
+    results are written into the stacked arrays as they are made."""
+    n = pp.shape[1]
+    c, s = np.empty((6, 2, n)), np.empty((6, 2, n))
     d = plan.ankle - (pp[:, None, :] + plan.hip)  # hip to ankle, (3, 2, N)
-    pitch, roll, q, reach = _two_bone(d, plan.l1, plan.l2)
-    ank = _ankle(_hip_knee(pitch, roll, q)[1], plan.foot)
+    pitch, roll, q, reach = _two_bone(d, plan.l1, plan.l2, (c, s))
+    shank = _shank(pitch, roll, q) if plan.foot is None else _hip_knee(pitch, roll, q)[1]
+    _ankle(shank, plan.foot, (c, s))
     # NaN (no direction), an atan2 angle ~ +-pi (cos < 0, sin ~ 0) or cos yaw ~ 0
-    fine = ank[1][0] >= _DEGENERATE
-    for c, s in (pitch, ank[0], ank[2]):
-        fine &= (c >= 0.0) | (np.abs(s) >= _DEGENERATE)
+    cut = (c[:3] >= 0.0) | (np.abs(s[:3]) >= _DEGENERATE)  # hip pitch, ankle pitch, roll
+    fine = (c[3] >= _DEGENERATE) & cut[0]
+    fine &= cut[1]
+    fine &= cut[2]
     if not fine.all():
         for li, side in enumerate("lr"):
             rows = np.flatnonzero(~fine[li])
             if rows.size:
-                trig = [(c[li], s[li]) for c, s in (pitch, roll, q, *ank)]
+                trig = [(c[i, li], s[i, li]) for i in _GENERAL]
                 _exactly(plan.skel, pp, plan.stance, side, rows, trig)
-    zero = (1.0, 0.0)
-    return [pitch, zero, roll, q, zero, zero, *ank], reach
+    return c, s, reach
 
 
-def _limits(plan, axes):
-    """Clip the nine axes to the joint limits: (within them to ``atol``, (2, N); the nine
-    clipped (cos, sin)).
+def _limits(plan, c, s):
+    """Clip the six varying axes (c, s: (6, 2, N), in place) to the joint limits: (within
+    them to ``atol``, (2, N); the nine clipped (cos, sin)).
 
-    The six axes that vary are stacked into (6, 2, N) arrays. An angle x is compared with
-    a limit e by the sign of sin(x - e) = cos e sin x - sin e cos x (limits around 0
-    within (-pi, pi), as joints have; at e = 0 this is the sign of sin x), taken as a
-    comparison of the two products, which for floats is exactly the sign of their
-    difference: no angle is computed. Other limits compare the angle. Clipping moves an
-    angle onto a limit: its cosine and sine are the limit's. The three axes that are 0
-    (hip yaw, knee yaw and roll) were checked and clipped once, in the plan."""
-    c = np.stack([axes[i][0] for i in plan.varying])
-    s = np.stack([axes[i][1] for i in plan.varying])
+    An angle x is compared with a limit e by the sign of sin(x - e) = cos e sin x - sin e
+    cos x (limits around 0 within (-pi, pi), as joints have; at e = 0 this is the sign of
+    sin x), taken as a comparison of the two products, which for floats is exactly the
+    sign of their difference: no angle is computed. Other limits compare the angle.
+    Clipping moves an angle onto a limit: its cosine and sine are the limit's. The three
+    axes that are 0 (hip yaw, knee yaw and roll) were checked and clipped once, in the
+    plan."""
     # [0]: outside the limit by more than atol, [1]: outside it (clipped), (6, 2, N) each
     lower = (plan.lower[0] * s < plan.lower[1] * c) & (s < 0.0)
     upper = (plan.upper[0] * s > plan.upper[1] * c) & (s >= 0.0)
@@ -274,35 +335,43 @@ def _limits(plan, axes):
         lo, hi = plan.bounds[:, i, li, 0]
         lower[0, i, li], upper[0, i, li] = ~(x >= lo - plan.atol), ~(x <= hi + plan.atol)
         lower[1, i, li], upper[1, i, li] = x < lo, x > hi
-    ok = ~(lower[0] | upper[0]).any(0) & plan.const_ok
+    ok = ~(lower[0] | upper[0]).any(0)
+    if not plan.const_ok.all():  # a limit excludes 0 from hip yaw, knee yaw or roll
+        ok &= plan.const_ok
     for edge, moved in ((plan.lower, lower[1]), (plan.upper, upper[1])):
-        if moved.any():
-            np.copyto(c, edge[0][1], where=moved)
-            np.copyto(s, edge[1][1], where=moved)
+        np.copyto(c, edge[0][1], where=moved)  # (fields always clip some: no any() first)
+        np.copyto(s, edge[1][1], where=moved)
     trig = list(plan.const_trig)
     for n, i in enumerate(plan.varying):
         trig[i] = (c[n], s[n])
     return ok, trig
 
 
-def _world(trig):
-    """World rotations of the clipped hip, knee and ankle (lists of 9, the ankle's (3, 3, 2,
-    N)): the ankle's product has no constant entry, so it is one stacked product, summed
-    in the same order as :func:`_dot`."""
-    if all(_is(trig[i][0], 1.0) and _is(trig[i][1], 0.0) for i in _CONSTANT):
-        hip, knee = _hip_knee(trig[0], trig[2], trig[3])
+def _world(plan, trig):
+    """World rotations of the clipped hip, knee and ankle: lists of 9, or arrays (3, 3, 2,
+    N) of columns (``[k]`` is column k, contiguous: what :func:`field_body._turn` reads).
+    The ankle's product has no constant entry, so it is one stacked product, summed in the
+    same order as :func:`_dot`, of the ankle's columns ``plan.ankle_cols`` (what the joints
+    below the ankle turn: the others are left unset)."""
+    if plan.flat:
+        k = np.empty((3, 3, *trig[0][0].shape))  # columns
+        hip, _ = _hip_knee(trig[0], trig[2], trig[3], [k[i % 3, i // 3] for i in range(9)])
     else:  # a limit keeps a yaw or roll off 0
         hip = _euler(*trig[0], *trig[1], *trig[2])
         knee = _matmul(hip, _euler(*trig[3], *trig[4], *trig[5]))
-    ank = _euler(*trig[6], *trig[7], *trig[8])
-    if any(type(x) is float for x in knee + ank):
-        return {"hip": hip, "knee": knee, "ankle": _matmul(knee, ank)}
-    a = np.array(knee).reshape(3, 3, *knee[0].shape)
-    b = np.array(ank).reshape(3, 3, *ank[0].shape)
-    w = a[:, 0, None] * b[0]  # row i of the product: sum over k of a[i, k] b[k, :]
-    w += a[:, 1, None] * b[1]
-    w += a[:, 2, None] * b[2]
-    return {"hip": hip, "knee": a, "ankle": w}
+        if any(type(x) is float for x in knee):
+            ank = _euler(*trig[6], *trig[7], *trig[8])
+            return {"hip": hip, "knee": knee, "ankle": _matmul(knee, ank)}
+        k = np.array(knee).reshape(3, 3, *knee[0].shape).transpose(1, 0, 2, 3).copy()
+    j = plan.ankle_cols
+    ank = _euler(*trig[6], *trig[7], *trig[8], range(3)[j])
+    a = k.transpose(1, 0, 2, 3)  # rows
+    b = np.array([ank[3 * i : 3 * i + 3][j] for i in range(3)])
+    w = np.empty_like(k)  # columns
+    wj = np.multiply(a[:, 0, None], b[0], out=w.transpose(1, 0, 2, 3)[:, j])
+    wj += a[:, 1, None] * b[1]  # row i: sum over k of a[i, k] b[k, j]
+    wj += a[:, 2, None] * b[2]
+    return {"hip": hip, "knee": k, "ankle": w}
 
 
 def field_measures(character, pelvis, stance, atol=1e-9):
@@ -332,10 +401,10 @@ def field_measures(character, pelvis, stance, atol=1e-9):
         return _general(character, pelvis, stance, atol)
     pp = np.ascontiguousarray(np.asarray(pelvis, dtype=float).reshape(-1, 3).T)
     with np.errstate(divide="ignore", invalid="ignore"):  # degenerate rows are redone
-        axes, reach = _legs(plan, pp)
-        ok, trig = _limits(plan, axes)
+        c, s, reach = _legs(plan, pp)
+        ok, trig = _limits(plan, c, s)
         feasible = (reach & ok).all(0)
-        pos = body_positions(plan.body, pp, _world(trig))
+        pos = body_positions(plan.body, pp, _world(plan, trig))
         err, inside = balance(plan.body, pp, pos)
         return muscle_cosines(plan.body, pp, pos), err, inside, feasible
 
