@@ -39,10 +39,15 @@ from types import SimpleNamespace
 import numpy as np
 
 from ..errors import JumpError, check_finite
-from ..muscles import _cross  # np.cross's formula and bits, without its axis handling
 from ..rotations import euler_to_matrix, matrix_to_euler
 from . import inair_nb
-from .flight import CLEARANCE, H_AIR, _gap, _qdot, first_touch, matrix, rate
+from .flight import CLEARANCE, H_AIR, _gap, _qdot, first_touch, matrix
+from .inair_ref import (  # noqa: F401 (the readable references, read as inair.* by the tests)
+    _float_stepper,
+    _root_frame_kinematics,
+    reference_points,
+    reference_state,
+)
 from .shape import Shape, launch
 
 __all__ = [
@@ -161,57 +166,18 @@ def _points(character, e):
     return inair_nb.points(character, e)
 
 
-def reference_points(character, e):
-    """:func:`_points` in numpy (the readable reference of the compiled kernel)."""
-    sk = character.skeleton
-    ix, half = sk.index, 0.5 * character.foot_width
-    x, rot = _root_frame_kinematics(sk, e)
-    corners = []
-    for s in "lr":
-        side = rot[ix[f"ankle_{s}"]][..., :, 0] * half
-        for end in ("toe", "heel"):
-            p = x[..., ix[f"{end}_{s}"], :]
-            corners += [p + side, p - side]
-    return np.concatenate([x, np.stack(corners, -2)], -2)
-
-
-def _root_frame_kinematics(skeleton, e):
-    """The skeleton's forward kinematics with the root at the origin, unrotated, for the
-    poses ``e`` (..., J, 3): positions (..., J, 3) and the list of world rotations.
-
-    The same products as :meth:`jumplab.Skeleton.forward_kinematics`, but a joint whose
-    angles are the same in every pose (most of them: a landing shape moves the trunk and
-    the legs) gets one local rotation, and a joint whose chain to the root is fixed one
-    world rotation and position, shared by the batch (to rounding, 1e-16).
-    """
-    e = np.asarray(e, dtype=float)
-    flat = e.reshape(-1, *e.shape[-2:])
-    vary = np.any(flat != flat[0], axis=0).any(-1)
-    vary[0] = False  # the root is at the origin, unrotated
-    fixed = euler_to_matrix(np.where(np.arange(len(vary))[:, None] == 0, 0.0, flat[0]))
-    rot, pos = [fixed[0]], [np.zeros(3)]
-    for j in range(1, len(vary)):
-        p = skeleton.parents[j]
-        local = euler_to_matrix(e[..., j, :]) if vary[j] else fixed[j]
-        rot.append(rot[p] @ local)
-        pos.append(pos[p] + rot[p] @ skeleton.offsets[j])
-    return np.stack(np.broadcast_arrays(*pos, np.zeros(e.shape[:-2] + (3,))), -2)[..., :-1, :], rot
-
-
 def _shape_state(character, shape, t):
-    """Offsets from the CoM (K, N, P, 3), their rates, inertia (K, N, 3, 3) and ``h`` (K, N, 3)."""
+    """Offsets from the CoM (K, N, P, 3), their rates, inertia (K, N, 3, 3) and ``h`` (K, N, 3)
+    (compiled, :func:`.inair_nb.mass_state`: the same bits as :func:`reference_state`)."""
     e, de = shape.at(t)
-    m = character.skeleton.masses
-    n = len(m)
     ahead, behind = _points(character, np.stack([e + EPS * de, e - EPS * de]))  # one FK call
-    p, dp = 0.5 * (ahead + behind), (ahead - behind) / (2 * EPS)  # p to O(EPS^2): 1e-12 m
-    c = np.einsum("...ja,j->...a", p[..., :n, :], m) / m.sum()
-    dc = np.einsum("...ja,j->...a", dp[..., :n, :], m) / m.sum()
-    r, dr = p - c[..., None, :], dp - dc[..., None, :]
-    rj = r[..., :n, :]
-    rr = np.einsum("...ja,...ja,j->...", rj, rj, m)
-    inertia = rr[..., None, None] * np.eye(3) - np.einsum("...ja,...jb,j->...ab", rj, rj, m)
-    h = np.einsum("...ja,j->...a", _cross(rj, dr[..., :n, :]), m)
+    if REFERENCE[0]:
+        return reference_state(character, ahead, behind, EPS)
+    lead, pts = ahead.shape[:-2], ahead.shape[-2:]
+    a, b = (np.ascontiguousarray(x.reshape(-1, *pts)) for x in (ahead, behind))
+    m = np.ascontiguousarray(character.skeleton.masses, dtype=float)
+    out = inair_nb.mass_state(a, b, m, float(m.sum()), 2 * EPS)
+    r, dr, inertia, h = (x.reshape(lead + x.shape[1:]) for x in out)
     return SimpleNamespace(r=r, dr=dr, inertia=inertia, h=h)
 
 
@@ -373,14 +339,19 @@ def _chunk(character, takeoff, shape, scene, q, live, n, m, out, iterations):
     rows = SimpleNamespace(live=live, flying=np.ones(len(live), dtype=bool), qc=q[live])
     rows.armed, rows.gap = out.armed[live], out.gap[live]
     chunk = (takeoff.angular_momentum, out.h, com[:, 1], clear, scene.ground_height)
-    fast = None if scene.boxes else inair_nb.stepper(rows, s, chunk, q, out.steps, SCALAR_ROWS)
-    i, step = 0, None
-    while i < m:
-        i = i if fast is None else fast(i)  # compiled up to the sub-step that touches
-        if i < m:  # the numpy sub-step (its stepper made once, when first needed)
-            step = step or _stepper(s, takeoff.angular_momentum, out.h)
+    if scene.boxes or REFERENCE[0]:
+        step = _stepper(s, takeoff.angular_momentum, out.h)
+        for i in range(m):  # the numpy sub-steps
             _substep(character, takeoff, shape, scene, (step, s, t, clear), rows, i, q, out)
-        i += 1
+    else:  # compiled; the touch-downs after the chunk, each from its sub-step's start
+        hit = inair_nb.stepper(rows, s, chunk, q, out.steps, SCALAR_ROWS)()
+        still = np.all(shape.duration[live] <= t[0])  # ``s`` is one state (:func:`_states`)
+        for i in np.unique(hit[hit[:, 0] >= 0, 0]).astype(int):
+            h = np.flatnonzero(hit[:, 0] == i)
+            args = (character, takeoff, shape.take(live[h]), scene, rows.qc[h], t[2 * i])
+            held = SimpleNamespace(**{k: v[h, :1] for k, v in vars(s).items()}) if still else None
+            ends = (rows.gap[h], hit[h, 1])
+            _touchdown(*args, rows.armed[h], live[h], out, out.iterations, ends, held)
     q[live], out.armed[live], out.gap[live] = rows.qc, rows.armed, rows.gap
     return live[rows.flying]
 
@@ -415,6 +386,10 @@ def _substep(character, takeoff, shape, scene, chunk, rows, i, q, out):
         out.steps.append(q.copy())
 
 
+#: ``[True]``: the numpy sub-steps and touch-down probes only (the compiled kernels'
+#: reference, tested).
+REFERENCE = [False]
+
 #: Batches of at most this many trajectories step their rotation on floats, one row at
 #: a time (:func:`.flight.rate`): for the planner's pairs of secant trials the array
 #: overhead of a (K,) operation outweighs its arithmetic.
@@ -438,40 +413,13 @@ def _stepper(s, angular_momentum, h):
     return step
 
 
-def _float_stepper(s, angular_momentum, h):
-    """:func:`_stepper`'s compiled rows (:func:`.inair_nb.rk4_rows`) on Python floats, one
-    row at a time (the readable reference, the same bits, tested)."""
-    k = len(s.h)
-    invs, rels = np.linalg.inv(s.inertia).reshape(k, -1, 9).tolist(), np.asarray(s.h).tolist()
-    ang = tuple(float(a) for a in angular_momentum)
-
-    def step(q, j):
-        rows = [
-            _rk4_row(qk, [(invs[r][i], rels[r][i]) for i in (j, j + 1, j + 2)], ang, h)
-            for r, qk in enumerate(q.tolist())
-        ]
-        out = np.array(rows)
-        return out / np.linalg.norm(out, axis=-1, keepdims=True)
-
-    return step
-
-
-def _rk4_row(q, stages, ang, dt):
-    """:func:`_rk4` of one row on floats, before the normalization (4 floats)."""
-    (i0, h0), (i1, h1), (i2, h2) = stages
-    a = rate(q, i0, ang, h0)
-    b = rate([qi + 0.5 * dt * ai for qi, ai in zip(q, a)], i1, ang, h1)
-    c = rate([qi + 0.5 * dt * bi for qi, bi in zip(q, b)], i1, ang, h1)
-    d = rate([qi + dt * ci for qi, ci in zip(q, c)], i2, ang, h2)
-    return [qi + dt * (ai + 2 * bi + 2 * ci + di) / 6 for qi, ai, bi, ci, di in zip(q, a, b, c, d)]
-
-
-def _touchdown(character, takeoff, shape, scene, q0, t0, armed, rows, out, iterations, ends):
+def _touchdown(
+    character, takeoff, shape, scene, q0, t0, armed, rows, out, iterations, ends, held=None
+):
     """The first contact inside the sub-step after ``t0`` (s) for the trajectories ``rows``
     (:func:`.flight.first_touch` to ``h 2^-iterations``; ``ends`` the gaps at the sub-step's
-    start and end)."""
-    held = None
-    if np.all(shape.duration <= t0):
+    start and end; ``held`` their still shapes' state if known: the same at any time)."""
+    if held is None and np.all(shape.duration <= t0):
         held = _shape_state(character, shape, np.full((len(rows), 1), t0))
     t0 = np.full(len(rows), t0)
 
@@ -479,6 +427,10 @@ def _touchdown(character, takeoff, shape, scene, q0, t0, armed, rows, out, itera
         d, _ = _distance(_advance(character, takeoff, shape, q0, t0, dt, held)[1], scene)
         return _touches(d, armed), _gap(d, armed)
 
+    if held is not None and not (scene.boxes or REFERENCE[0]):  # compiled, the same bits
+        fall = (takeoff.com[1], takeoff.com_velocity[1], 0.5 * takeoff.gravity[1])
+        args = (held, takeoff.angular_momentum, q0, t0, armed, fall, scene.ground_height)
+        probe = inair_nb.ground_probe(*args)
     hi = first_touch(probe, out.h, ends, iterations)
     q, x = _advance(character, takeoff, shape, q0, t0, hi, held)
     d, which = _distance(x, scene)

@@ -16,7 +16,7 @@ import numpy as np
 from .flight import CLEARANCE
 from .jit import njit
 
-__all__ = ["rk4_rows", "fly_rows", "stepper"]
+__all__ = ["rk4_rows", "fly_rows", "stepper", "probe_ground", "ground_probe"]
 
 
 @njit
@@ -63,6 +63,29 @@ def _rate(q, inv, ang, rel, out, table=False):
 
 
 @njit
+def _rk4_row(q, inv, rel, ang, dt, j, table, out, a, b, c, d, s):
+    """:func:`rk4_rows` of one quaternion ``q`` (4,) into ``out`` (4,) (``inv`` (T, 9),
+    ``rel`` (T, 3) its stages' states; ``a`` ... ``s`` (4,) scratch)."""
+    _rate(q, inv[j], ang, rel[j], a, table)
+    for i in range(4):
+        s[i] = q[i] + 0.5 * dt * a[i]
+    _rate(s, inv[j + 1], ang, rel[j + 1], b, table)
+    for i in range(4):
+        s[i] = q[i] + 0.5 * dt * b[i]
+    _rate(s, inv[j + 1], ang, rel[j + 1], c, table)
+    for i in range(4):
+        s[i] = q[i] + dt * c[i]
+    _rate(s, inv[j + 2], ang, rel[j + 2], d, table)
+    norm = 0.0
+    for i in range(4):
+        out[i] = q[i] + dt * (a[i] + 2 * b[i] + 2 * c[i] + d[i]) / 6
+        norm += out[i] * out[i]
+    norm = math.sqrt(norm)
+    for i in range(4):
+        out[i] = out[i] / norm
+
+
+@njit
 def rk4_rows(q, inv, rel, ang, dt, j, table=False):
     """One RK4 step of ``dt`` s of K quaternions ``q`` (K, 4) from the chunk's time ``j``:
     the stages' inverse inertias ``inv`` (K, T, 9) and own momenta ``rel`` (K, T, 3) at
@@ -71,77 +94,92 @@ def rk4_rows(q, inv, rel, ang, dt, j, table=False):
     out = np.empty_like(q)
     a, b, c, d, s = np.empty(4), np.empty(4), np.empty(4), np.empty(4), np.empty(4)
     for r in range(q.shape[0]):
-        _rate(q[r], inv[r, j], ang, rel[r, j], a, table)
-        for i in range(4):
-            s[i] = q[r, i] + 0.5 * dt * a[i]
-        _rate(s, inv[r, j + 1], ang, rel[r, j + 1], b, table)
-        for i in range(4):
-            s[i] = q[r, i] + 0.5 * dt * b[i]
-        _rate(s, inv[r, j + 1], ang, rel[r, j + 1], c, table)
-        for i in range(4):
-            s[i] = q[r, i] + dt * c[i]
-        _rate(s, inv[r, j + 2], ang, rel[r, j + 2], d, table)
-        norm = 0.0
-        for i in range(4):
-            out[r, i] = q[r, i] + dt * (a[i] + 2 * b[i] + 2 * c[i] + d[i]) / 6
-            norm += out[r, i] * out[r, i]
-        norm = math.sqrt(norm)
-        for i in range(4):
-            out[r, i] = out[r, i] / norm
+        _rk4_row(q[r], inv[r], rel[r], ang, dt, j, table, out[r], a, b, c, d, s)
     return out
 
 
 @njit
-def fly_rows(qc, inv, rel, ang, dt, r, rise, clear, flying, armed, gap, limits, i0, rec, table):
-    """Sub-steps ``i0, i0 + 1, ...`` of :func:`.inair._chunk` for a few rows over flat
-    ground, until one touches: the rotation (:func:`rk4_rows`), then the heights over the
-    ground (``rise`` (m,) the CoM's height at each sub-step's end, ``r`` (K, m, P, 3) the
-    points' offsets then; ``limits`` = (the ground's height, :data:`.flight.CLEARANCE`)) of
-    the rows near it (``clear`` (m, K) the CoM's clearance less the reach) and their arming
-    and gaps. Updates ``qc``, ``armed``, ``gap``
-    in place and writes each sub-step's orientations into ``rec`` (m, K, 4); returns the
-    first sub-step where a row touches (its numpy step runs the touch-down), or m.
-    ``table``: the rotation as the batched :func:`.inair._rk4` steps it (more than
-    :data:`.inair.SCALAR_ROWS` rows)."""
-    k, p = armed.shape
+def _heights(q, rise, r, limits, armed, d):
+    """The heights ``d`` (P,) over the ground of a body's points at orientation ``q`` (4,)
+    (``rise`` the CoM's height, ``r`` (P, 3) the points' offsets, as
+    :func:`.inair._distance` over flat ground): whether one touches (:func:`.inair._touches`
+    with the points ``armed``) and the gap (:func:`.flight._gap`)."""
+    w, x, y, z = q[0], q[1], q[2], q[3]
+    m3, m4, m5 = 2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)
     ground, clearance = limits
-    d = np.empty((k, p))
-    for i in range(i0, clear.shape[0]):
+    touch, gap = False, np.inf
+    for j in range(r.shape[0]):
+        d[j] = rise + _lane3(m3, m4, m5, r[j, 0], r[j, 1], r[j, 2]) - ground
+        touch |= (armed[j] and d[j] <= 0) or d[j] < -clearance
+        gap = min(gap, d[j] if armed[j] else d[j] + clearance)
+    return touch, gap
+
+
+@njit
+def fly_rows(qc, inv, rel, ang, dt, r, rise, clear, flying, armed, gap, limits, rec, table, hit):
+    """The sub-steps of :func:`.inair._chunk` for its rows over flat ground: the rotation
+    (:func:`rk4_rows`), then the heights over the ground (``rise`` (m,) the CoM's height at
+    each sub-step's end, ``r`` (K, m, P, 3) the points' offsets then; ``limits`` = (the
+    ground's height, :data:`.flight.CLEARANCE`)) of the rows near it (``clear`` (m, K) the
+    CoM's clearance less the reach) and their arming and gaps. Updates ``qc``, ``armed``,
+    ``gap`` in place and writes each sub-step's orientations into ``rec`` (m, K, 4). A row
+    that touches stops ``flying`` with its state at its sub-step's start (``qc``,
+    ``armed``, ``gap``: the numpy touch-down starts from them) and ``hit`` (K, 2) = its
+    sub-step and its gap at the sub-step's end. ``table``: the rotation as the batched
+    :func:`.inair._rk4` steps it (more than :data:`.inair.SCALAR_ROWS` rows)."""
+    k, p = armed.shape
+    clearance = limits[1]
+    d = np.empty(p)
+    for i in range(clear.shape[0]):
         q_new = rk4_rows(qc, inv, rel, ang, dt, 2 * i, table)
-        touch = False
         for row in range(k):
+            if hit[row, 0] >= 0:
+                continue  # touched down in this chunk: kept as it was then
             if not (flying[row] and clear[i, row] <= clearance):
                 armed[row, :] = True
                 gap[row] = clear[i, row]
-                continue
-            w, x, y, z = q_new[row, 0], q_new[row, 1], q_new[row, 2], q_new[row, 3]
-            m3, m4, m5 = 2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)
-            for j in range(p):
-                o = r[row, i, j]
-                d[row, j] = rise[i] + _lane3(m3, m4, m5, o[0], o[1], o[2]) - ground
-                touch |= (armed[row, j] and d[row, j] <= 0) or d[row, j] < -clearance
-        if touch:
-            return i
-        for row in range(k):
-            if flying[row] and clear[i, row] <= clearance:
+            else:
+                touch, end = _heights(q_new[row], rise[i], r[row, i], limits, armed[row], d)
+                if touch:
+                    hit[row, 0], hit[row, 1], flying[row] = i, end, False
+                    continue
                 g = np.inf
                 for j in range(p):
-                    armed[row, j] |= d[row, j] > clearance
-                    g = min(g, d[row, j] if armed[row, j] else d[row, j] + clearance)
+                    armed[row, j] |= d[j] > clearance
+                    g = min(g, d[j] if armed[row, j] else d[j] + clearance)
                 gap[row] = g
             if flying[row]:
                 qc[row] = q_new[row]
         rec[i] = qc
-    return clear.shape[0]
+
+
+@njit
+def probe_ground(q0, inv, rel, ang, dt, t, fall, r, armed, limits):
+    """The probe of :func:`.inair._touchdown` over flat ground for still shapes: each row's
+    orientation ``dt`` (K,) s after ``q0`` (K, 4) (:func:`rk4_rows` of its own step, the
+    batched rates: ``inv`` (K, 3, 9), ``rel`` (K, 3, 3) the shape's constant state),
+    its CoM's height at ``t`` (K,) s after take-off (``fall`` = the take-off height,
+    vertical velocity and half gravity, as :func:`.inair._parabola` adds them) and its
+    points' heights (``r`` (K, P, 3)): whether one touches and the gap (K,) each."""
+    k = q0.shape[0]
+    touch, gap = np.empty(k, dtype=np.bool_), np.empty(k)
+    q, d = np.empty(4), np.empty(r.shape[1])
+    a, b, c, e, s = np.empty(4), np.empty(4), np.empty(4), np.empty(4), np.empty(4)
+    y0, vy, half = fall
+    for row in range(k):
+        _rk4_row(q0[row], inv[row], rel[row], ang, dt[row], 0, True, q, a, b, c, e, s)
+        rise = y0 + vy * t[row] + half * t[row] * t[row]
+        touch[row], gap[row] = _heights(q, rise, r[row], limits, armed[row], d)
+    return touch, gap
 
 
 def stepper(rows, s, chunk, q, steps, scalar_rows):
-    """``fast(i)``: :func:`fly_rows` of the ``rows`` of an :func:`.inair._chunk` over flat
+    """``fast()``: :func:`fly_rows` of the ``rows`` of an :func:`.inair._chunk` over flat
     ground (their shape states ``s``; ``chunk`` = angular momentum kg m^2/s, sub-step s, the
-    CoM's heights at the sub-steps' ends m, the clearances (m, K) m, the ground's height m)
-    from sub-step ``i``: the sub-step where one touches, or the chunk's length. With
-    ``steps`` (a list: the flight records) the orientations are appended to it, each with
-    ``q`` (all rows' orientations, the chunk's ``rows.live`` updated). More than
+    CoM's heights at the sub-steps' ends m, the clearances (m, K) m, the ground's height m):
+    the rows' touch-downs (K, 2) (sub-step, or -1: still flying; the gap at its end, m).
+    With ``steps`` (a list: the flight records) the orientations are appended to it, each
+    with ``q`` (all rows' orientations, the chunk's ``rows.live`` updated). More than
     ``scalar_rows`` rows step as the batched :func:`.inair._rk4` does."""
     ang, h, rise, clear, ground = chunk
     k = len(rows.live)
@@ -151,15 +189,37 @@ def stepper(rows, s, chunk, q, steps, scalar_rows):
     rise = np.ascontiguousarray(rise)
     rec, limits = np.empty((len(clear), k, 4)), (float(ground), CLEARANCE)
 
-    def fast(i):
+    def fast():
+        hit = np.full((k, 2), -1.0)
         args = (rows.qc, inv, rel, ang, h, r, rise, clear, rows.flying, rows.armed, rows.gap)
-        end = fly_rows(*args, limits, i, rec, k > scalar_rows)
-        for j in range(i, end) if steps is not None else ():
+        fly_rows(*args, limits, rec, k > scalar_rows, hit)
+        for j in range(len(clear)) if steps is not None else ():
             q[rows.live] = rec[j]
             steps.append(q.copy())
-        return end
+        return hit
 
     return fast
+
+
+def ground_probe(held, ang, q0, t0, armed, fall, ground):
+    """``probe(dt)`` of :func:`.inair._touchdown` over flat ground for rows whose shapes are
+    still (``held``, their :func:`.inair._shape_state` at one time), compiled
+    (:func:`probe_ground`): (touching (K,), gap (K,) m) ``dt`` (K,) s after the
+    orientations ``q0`` (K, 4) at ``t0`` (K,) s; ``armed`` (K, P); ``fall`` the take-off
+    CoM's height m, vertical velocity m/s and half gravity m/s^2; ``ground`` m."""
+    k = len(q0)
+    inv = np.linalg.inv(held.inertia).reshape(k, 1, 9)
+    inv, rel = (np.ascontiguousarray(np.repeat(a, 3, axis=1)) for a in (inv, held.h))
+    r = np.require(held.r[:, 0], requirements=["C", "W"])  # one signature: C, writable
+    q0, ang = np.ascontiguousarray(q0, dtype=float), np.array(ang, dtype=float)
+    args = (np.ascontiguousarray(armed), (float(ground), CLEARANCE))
+    fall = tuple(float(f) for f in fall)
+
+    def probe(dt):
+        dt = np.ascontiguousarray(dt, dtype=float)
+        return probe_ground(q0, inv, rel, ang, dt, t0 + dt, fall, r, *args)
+
+    return probe
 
 
 @njit
@@ -172,6 +232,64 @@ def _euler_matrix(a, b, c):
     r[1, 0], r[1, 1], r[1, 2] = sa * sb * cc + ca * sc, -sa * sb * sc + ca * cc, -sa * cb
     r[2, 0], r[2, 1], r[2, 2] = -ca * sb * cc + sa * sc, ca * sb * sc + sa * cc, ca * cb
     return r
+
+
+@njit
+def _mean(x, m, msum, out):
+    """``np.einsum("ja,j->a", x, m) / msum`` of the point masses' rows of ``x`` (J, 3)
+    into ``out`` (3,) (einsum adds them in order here)."""
+    for a in range(3):
+        acc = 0.0
+        for j in range(m.shape[0]):
+            acc += x[j, a] * m[j]
+        out[a] = acc / msum
+
+
+@njit
+def _about_com(r, dr, m, inertia, h):
+    """The inertia ``inertia`` (3, 3) and relative momentum ``h`` (3,) of the point masses
+    ``m`` (J,) at offsets ``r`` (P, 3) from their CoM moving at ``dr`` (P, 3), as
+    :func:`.inair_ref.reference_state`'s einsums add them (in order)."""
+    rr = 0.0
+    h[:] = 0.0
+    for j in range(m.shape[0]):
+        u, v = r[j], dr[j]
+        for a in range(3):
+            rr += u[a] * u[a] * m[j]
+        h[0] += (u[1] * v[2] - u[2] * v[1]) * m[j]
+        h[1] += (u[2] * v[0] - u[0] * v[2]) * m[j]
+        h[2] += (u[0] * v[1] - u[1] * v[0]) * m[j]
+    for a in range(3):
+        for b in range(3):
+            acc = 0.0
+            for j in range(m.shape[0]):
+                acc += r[j, a] * r[j, b] * m[j]
+            inertia[a, b] = (rr - acc) if a == b else (0.0 - acc)  # rr 1 - acc, rr 0 - acc
+
+
+@njit
+def mass_state(ahead, behind, m, msum, eps2):
+    """The tail of :func:`.inair._shape_state` for its points a central difference ahead
+    of and behind the poses (N, P, 3) (the first ``len(m)`` the point masses ``m`` (J,),
+    kg, ``msum`` their sum): the offsets from the CoM and their rates (N, P, 3), the
+    inertias about the CoM (N, 3, 3) and the momenta of the relative motion (N, 3), with
+    numpy's operations in its order (``eps2`` the difference's span, s)."""
+    n, p = ahead.shape[0], ahead.shape[1]
+    r, dr = np.empty((n, p, 3)), np.empty((n, p, 3))
+    inertia, h = np.empty((n, 3, 3)), np.empty((n, 3))
+    x, dx, c, dc = np.empty((p, 3)), np.empty((p, 3)), np.empty(3), np.empty(3)
+    for i in range(n):
+        for j in range(p):
+            for a in range(3):
+                x[j, a] = 0.5 * (ahead[i, j, a] + behind[i, j, a])
+                dx[j, a] = (ahead[i, j, a] - behind[i, j, a]) / eps2
+        _mean(x, m, msum, c)
+        _mean(dx, m, msum, dc)
+        for j in range(p):
+            for a in range(3):
+                r[i, j, a], dr[i, j, a] = x[j, a] - c[a], dx[j, a] - dc[a]
+        _about_com(r[i], dr[i], m, inertia[i], h[i])
+    return r, dr, inertia, h
 
 
 def _fused():

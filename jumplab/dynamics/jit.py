@@ -113,7 +113,7 @@ def _warm_landing_and_flight(character, body, q, qd, ctl, shape):
     the argument types of their real calls."""
     from types import SimpleNamespace
 
-    from . import inair_nb, landing_nb, sink, steer_nb
+    from . import inair, inair_nb, landing_nb, sink, steer_nb
     from .body import _STEPS, H_BIAS, H_JAC, KNEE_MIN
     from .steer import FLOOR, MARGIN, REACH, SHANK, WEIGHTS
 
@@ -121,12 +121,16 @@ def _warm_landing_and_flight(character, body, q, qd, ctl, shape):
     fixed = (_STEPS, body._geo, (KNEE_MIN, H_JAC, H_BIAS, H_BIAS**2), body.masses, body.gravity)
     z, live = np.zeros(1), np.ones(1, dtype=bool)
     landing_nb.integrate(q[:, [0, 1, 2, 3, 4]], qd, z, z, live, 1, sink.H_LAND, *fixed, gains)
-    x = inair_nb.points(character, character.skeleton.rest_pose()[None])
+    pose = character.skeleton.rest_pose()
+    x = inair_nb.points(character, pose[None])
+    inair._shape_state(character, inair.Shape(pose, pose[None], 0.3), np.zeros((1, 1)))
     rows = SimpleNamespace(live=np.zeros(1, dtype=int), flying=live.copy(), gap=z.copy())
     rows.qc, rows.armed = np.array([[1.0, 0.0, 0.0, 0.0]]), np.ones((1, x.shape[1]), dtype=bool)
     s = SimpleNamespace(
         inertia=shape.inertia, h=shape.h, r=np.broadcast_to(x[:, None], (1, 3) + x.shape[1:])
     )
     chunk = (np.zeros(3), 1e-3, np.ones(1), np.ones((1, 1)), 0.0)
-    inair_nb.stepper(rows, s, chunk, rows.qc.copy(), None, 0)(0)  # the batched rows' rates
-    inair_nb.stepper(rows, s, chunk, rows.qc.copy(), None, 1)(0)  # the few rows' rates
+    inair_nb.stepper(rows, s, chunk, rows.qc.copy(), None, 0)()  # the batched rows' rates
+    inair_nb.stepper(rows, s, chunk, rows.qc.copy(), None, 1)()  # the few rows' rates
+    held = SimpleNamespace(inertia=shape.inertia[:, :1], h=shape.h[:, :1], r=s.r[:, :1])
+    inair_nb.ground_probe(held, z.repeat(3), rows.qc, z, rows.armed, (1.0, 0.0, -5.0), 0.0)(z)
