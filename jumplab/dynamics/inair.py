@@ -333,7 +333,8 @@ def _chunk(character, takeoff, shape, scene, q, live, n, m, out, iterations):
     """
     t = out.h * (n + 0.5 * np.arange(2 * m + 1))
     s = _states(character, shape.take(live), t)
-    reach = np.sqrt(np.einsum("ktpa,ktpa->ktp", s.r, s.r)).max(axis=(1, 2))
+    r = s.r[:, :1] if s.r.strides[1] == 0 else s.r  # one state repeated: its reach once
+    reach = np.sqrt(np.einsum("ktpa,ktpa->ktp", r, r)).max(axis=(1, 2))
     com = _parabola(takeoff, t[2::2])
     clear = _gaps(com, scene)[:, None] - reach  # (m, K) m
     rows = SimpleNamespace(live=live, flying=np.ones(len(live), dtype=bool), qc=q[live])

@@ -182,8 +182,10 @@ def stepper(rows, s, chunk, q, steps, scalar_rows):
     with ``q`` (all rows' orientations, the chunk's ``rows.live`` updated). More than
     ``scalar_rows`` rows step as the batched :func:`.inair._rk4` does."""
     ang, h, rise, clear, ground = chunk
-    k = len(rows.live)
-    inv = np.ascontiguousarray(np.linalg.inv(s.inertia).reshape(k, -1, 9))
+    k, n = s.inertia.shape[:2]
+    one = s.inertia.strides[1] == 0  # one state repeated (a still shape): inverted once
+    inv = np.linalg.inv(s.inertia[:, :1] if one else s.inertia).reshape(k, -1, 9)
+    inv = np.ascontiguousarray(np.repeat(inv, n, axis=1) if one else inv)
     rel, ang = np.ascontiguousarray(s.h), np.array(ang, dtype=float)
     r = np.require(s.r[:, 2::2], requirements=["C", "W"])  # one signature: C, writable
     rise = np.ascontiguousarray(rise)
@@ -193,9 +195,10 @@ def stepper(rows, s, chunk, q, steps, scalar_rows):
         hit = np.full((k, 2), -1.0)
         args = (rows.qc, inv, rel, ang, h, r, rise, clear, rows.flying, rows.armed, rows.gap)
         fly_rows(*args, limits, rec, k > scalar_rows, hit)
-        for j in range(len(clear)) if steps is not None else ():
-            q[rows.live] = rec[j]
-            steps.append(q.copy())
+        if steps is not None:  # all rows' orientations after each sub-step
+            block = np.repeat(q[None], len(clear), axis=0)
+            block[:, rows.live] = rec
+            steps.extend(block)
         return hit
 
     return fast
