@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import JumpError
-from .inair import Shape, flight_state, fly_shaped, touchdown
+from .inair import Shape, flight_state, fly_shaped, launch, touchdown
 from .lateral import LATERAL_ROUNDS, ROLL_LEVEL, ankles, pelvis_roll, trunk_step
 
 __all__ = [
@@ -135,13 +135,14 @@ def brake_time(character, start, end, duration, rate):
     was extending overshoots by ``16/81 v0 T_b``): the brake is the longest of
     :data:`BRAKES` ``x duration`` whose trajectory stays inside the skeleton's limits
     at :data:`CHECKS` instants; the shortest tried if none does (the limit is passed:
-    :func:`limit_excess` says by how much).
-    """
-    k = len(end)
-    best = np.full(k, np.nan)
+    :func:`limit_excess` says by how much). The rest-to-rest part is made once (as
+    :meth:`Shape.at`, which adds the rates' term to it)."""
+    best, still, d = np.full(len(end), np.nan), Shape(start, end, duration), np.asarray(duration)
+    t = still.duration[:, None] * np.linspace(0.0, 1.0, CHECKS + 1)
+    base, v = still.at(t)[0], Shape(start, end, duration, rate).rate  # v: row 0 cleared
     for f in BRAKES:
-        trial = Shape(start, end, duration, rate, f * duration)
-        fits = limit_excess(character, trial) <= 1e-6
+        b, _ = launch(t / (br := np.minimum(f * d, still.duration)[:, None]), br)
+        fits = _excess(character, base + v * b[..., None, None]) <= 1e-6
         best = np.where(np.isnan(best) & fits, f * duration, best)
         if not np.isnan(best).any():
             break
@@ -150,9 +151,12 @@ def brake_time(character, start, end, duration, rate):
 
 def limit_excess(character, shape):
     """How far (K,) rad the shape's trajectories pass their joints' limits at worst."""
+    return _excess(character, shape.at(shape.duration[:, None] * np.linspace(0, 1, CHECKS + 1))[0])
+
+
+def _excess(character, e):
+    """:func:`limit_excess` of the poses ``e`` (K, N, J, 3), rad."""
     lim = character.skeleton.limits
-    t = shape.duration[:, None] * np.linspace(0.0, 1.0, CHECKS + 1)
-    e, _ = shape.at(t)
     e = e[..., 1:, :]  # the root's orientation is the flight's, not the shape's
     over = np.maximum(e - lim[1:, :, 1], 0) + np.maximum(lim[1:, :, 0] - e, 0)
     return over.max(axis=(1, 2, 3))
