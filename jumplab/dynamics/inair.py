@@ -284,8 +284,8 @@ def fly_shaped(character, takeoff, shape, scene, t_max=2.0, record=False, iterat
     out.steps = [q.copy()] if record else None
     live, n, total = np.arange(k), 0, int(np.ceil(t_max / h))
     while n < total and live.size:
-        m = min(64, total - n)
         held = shape.duration[live] <= n * h  # the shape is still from here on: one state
+        m = min(STILL_CHUNK if held.all() else 64, total - n)
         if not held.all():  # end the chunk where a shape comes to rest: the rest is cheap
             m = min(m, max(1, _rest_step(shape.duration[live][~held], h) - n))
         done = [
@@ -386,6 +386,10 @@ def _substep(character, takeoff, shape, scene, chunk, rows, i, q, out):
         q[live] = rows.qc
         out.steps.append(q.copy())
 
+
+#: Sub-steps of a chunk of still shapes (:func:`fly_shaped`; 64 while one moves): their
+#: states, reach and so every sub-step's numbers are the same in chunks of any size.
+STILL_CHUNK = 256
 
 #: ``[True]``: the numpy sub-steps and touch-down probes only (the compiled kernels'
 #: reference, tested).
