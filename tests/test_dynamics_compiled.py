@@ -67,25 +67,81 @@ def test_a_degenerate_landing_state_falls_back_to_numpy(monkeypatch):
     assert calls == [1] and got.status == "landed"
 
 
-def _flights():
+def _flights(duration=0.3):
     euler = CH.skeleton.rest_pose()
     takeoff = inair.TakeOff((0.0, 1.0, 0.0), (0.0, 2.0, 1.5), (0.5, 0.2, 0.0), euler)
     hips, knees = np.linspace(-1.4, -0.4, 6), np.linspace(0.4, 1.2, 6)
-    return takeoff, airplan.landing_shape(CH, euler, hips, knees, 0.2, 0.3)
+    return takeoff, airplan.landing_shape(CH, euler, hips, knees, 0.2, duration)
 
 
-@pytest.mark.parametrize("rows", [[0], [1, 4], list(range(6))])
-def test_compiled_flight_substeps_are_the_numpy_ones(monkeypatch, rows):
-    """:func:`.inair_nb.fly_rows` (one or two rows on floats, more as the batched RK4 adds)
-    flies like the numpy sub-steps: the same touch-downs and recorded orientations."""
-    takeoff, shape = _flights()
+#: Flights: rows of :func:`_flights`, landing shape's duration s, sub-step s, recorded.
+FLIGHTS = [
+    ([0], 0.3, inair.H_AIR, True),  # one row on floats; still at touch-down
+    ([1, 4], 0.3, inair.H_AIR, True),  # the planner's pairs
+    (list(range(6)), 0.3, inair.H_AIR, True),  # the batched rates
+    (list(range(6)), 0.3, 4e-3, False),  # the planner's coarse scan
+    (list(range(6)), 0.9, inair.H_AIR, False),  # still moving at touch-down: numpy probes
+]
+
+
+@pytest.mark.parametrize("rows, duration, h, record", FLIGHTS)
+def test_compiled_flights_are_the_numpy_ones(monkeypatch, rows, duration, h, record):
+    """The compiled flight (:func:`.inair_nb.fly_rows` in chunks, the touch-downs after
+    each chunk, their probes by :func:`.inair_nb.probe_ground` where the shapes are still,
+    the shape states by :func:`.inair_nb.mass_state`) flies like the numpy sub-steps,
+    probes and einsums (``inair.REFERENCE``): the same touch-downs and recorded
+    orientations, bit for bit, on the compiled path."""
+    takeoff, shape = _flights(duration)
     keys = ("time", "point", "solid", "where", "on_top", "rotation", "steps")
-    fast = inair.fly_shaped(CH, takeoff, shape.take(rows), jl.Scene(), record=True)
-    monkeypatch.setattr(inair_nb, "stepper", lambda *a, **k: None)
-    slow = inair.fly_shaped(CH, takeoff, shape.take(rows), jl.Scene(), record=True)
-    assert np.all(np.isfinite(fast.time)) and len(fast.steps) > 100
-    for k in keys:
+    probes, states = [], []
+    real_probe, real_state = inair_nb.ground_probe, inair_nb.mass_state
+    monkeypatch.setattr(inair_nb, "ground_probe", lambda *a: probes.append(1) or real_probe(*a))
+    monkeypatch.setattr(inair_nb, "mass_state", lambda *a: states.append(1) or real_state(*a))
+    fast = inair.fly_shaped(CH, takeoff, shape.take(rows), jl.Scene(), record=record, h=h)
+    assert states and bool(probes) == (duration < 0.5)  # the compiled paths ran
+    monkeypatch.setattr(inair, "REFERENCE", [True])
+    n = len(states)
+    slow = inair.fly_shaped(CH, takeoff, shape.take(rows), jl.Scene(), record=record, h=h)
+    assert len(states) == n  # the numpy path alone
+    assert np.all(np.isfinite(fast.time)) and len(np.unique(fast.time)) == len(rows)
+    assert (fast.time.min() > duration) == (duration < 0.5)
+    for k in keys[: 7 if record else 6]:
         np.testing.assert_array_equal(getattr(fast, k), getattr(slow, k), err_msg=k)
+
+
+def test_compiled_shape_state_is_the_numpy_one():
+    """:func:`.inair_nb.mass_state` gives :func:`.inair_ref.reference_state`'s offsets,
+    rates, inertias and relative momenta bit for bit, for batches of moving and still
+    shapes at one and many times."""
+    _, shape = _flights(0.3)
+    rng = np.random.default_rng(5)
+    for t in (rng.uniform(0.0, 0.3, (6, 40)), np.full((6, 1), 0.5), rng.uniform(0, 0.4, (1, 3))):
+        sh = shape.take(np.arange(len(t)))
+        e, de = sh.at(t)
+        ahead, behind = inair._points(CH, np.stack([e + inair.EPS * de, e - inair.EPS * de]))
+        want = inair.reference_state(CH, ahead, behind, inair.EPS)
+        got = inair._shape_state(CH, sh, t)
+        for k in ("r", "dr", "inertia", "h"):
+            np.testing.assert_array_equal(getattr(got, k), getattr(want, k), err_msg=k)
+    assert np.ptp(want.h) > 0
+
+
+def test_brake_times_are_the_shapes_limit_checks():
+    """:func:`.airplan.brake_time` (the rest-to-rest part made once) picks the brakes the
+    shapes' own limit checks (:func:`.airplan.limit_excess` of each trial) pick."""
+    euler, ix = CH.skeleton.rest_pose(), CH.skeleton.index
+    rate = np.zeros(euler.shape)
+    for s in "lr":  # fast enough to carry some of the legs past their limits
+        rate[ix[f"knee_{s}"], 0], rate[ix[f"hip_{s}"], 0] = 30.0, -30.0
+    hips, knees = np.linspace(-1.4, -0.4, 8), np.linspace(0.4, 1.2, 8)
+    shape = airplan.landing_shape(CH, euler, hips, knees, 0.2, 0.3)
+    got = airplan.brake_time(CH, euler, shape.end, shape.duration, rate)
+    want = np.full(len(hips), airplan.BRAKES[-1] * 0.3)
+    for f in airplan.BRAKES[::-1]:  # the longest brake that fits wins
+        trial = inair.Shape(euler, shape.end, shape.duration, rate, f * shape.duration)
+        want = np.where(airplan.limit_excess(CH, trial) <= 1e-6, f * shape.duration, want)
+    np.testing.assert_array_equal(got, want)
+    assert len(np.unique(got)) > 1
 
 
 def test_compiled_frame_points_are_the_numpy_forward_kinematics():
