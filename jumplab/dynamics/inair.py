@@ -169,10 +169,17 @@ def _points(character, e):
 def _shape_state(character, shape, t):
     """Offsets from the CoM (K, N, P, 3), their rates, inertia (K, N, 3, 3) and ``h`` (K, N, 3)
     (compiled, :func:`.inair_nb.mass_state`: the same bits as :func:`reference_state`)."""
-    e, de = shape.at(t)
-    ahead, behind = _points(character, np.stack([e + EPS * de, e - EPS * de]))  # one FK call
     if REFERENCE[0]:
+        e, de = shape.at(t)
+        ahead, behind = _points(character, np.stack([e + EPS * de, e - EPS * de]))  # one FK call
         return reference_state(character, ahead, behind, EPS)
+    (h, dh), step, braked = shape.weights(t)
+    b, db = np.zeros((2,) + h.shape) if braked is None else braked
+    start, rate = (np.require(a, float, ["C", "W"]) for a in (shape.start, shape.rate))
+    poses = inair_nb.central_poses(
+        start, step, rate, np.stack([h, dh, b, db]), braked is not None, EPS
+    )
+    ahead, behind = _points(character, poses)
     lead, pts = ahead.shape[:-2], ahead.shape[-2:]
     a, b = (np.ascontiguousarray(x.reshape(-1, *pts)) for x in (ahead, behind))
     m = np.ascontiguousarray(character.skeleton.masses, dtype=float)

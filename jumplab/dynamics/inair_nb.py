@@ -238,6 +238,27 @@ def _euler_matrix(a, b, c):
 
 
 @njit
+def central_poses(start, step, rate, w, braked, eps):
+    """The poses ``eps`` s ahead of and behind :meth:`.shape.Shape.at` along its rates,
+    (2, K, N, J, 3) rad, as :func:`.inair._shape_state` adds them: ``start`` (J, 3),
+    ``step`` (K, J, 3), ``rate`` (J, 3) the shape's (:meth:`.shape.Shape.weights`), ``w``
+    (4, K, N) the quintic's ``H``, ``H'`` and the launch term's ``T_b B`` and rate (added
+    only where ``braked``)."""
+    k, n, nj = w.shape[1], w.shape[2], start.shape[0]
+    out = np.empty((2, k, n, nj, 3))
+    for r in range(k):
+        for i in range(n):
+            h, dh, b, db = w[0, r, i], w[1, r, i], w[2, r, i], w[3, r, i]
+            for j in range(nj):
+                for a in range(3):
+                    e, de = start[j, a] + step[r, j, a] * h, step[r, j, a] * dh
+                    if braked:
+                        e, de = e + rate[j, a] * b, de + rate[j, a] * db
+                    out[0, r, i, j, a], out[1, r, i, j, a] = e + eps * de, e - eps * de
+    return out
+
+
+@njit
 def _mean(x, m, msum, out):
     """``np.einsum("ja,j->a", x, m) / msum`` of the point masses' rows of ``x`` (J, 3)
     into ``out`` (3,) (einsum adds them in order here)."""

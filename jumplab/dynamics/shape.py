@@ -79,17 +79,27 @@ class Shape:
 
     def at(self, t):
         """Euler angles and their rates (K, N, J, 3) at flight times ``t`` (K, N), s."""
-        t = np.asarray(t, dtype=float)
-        (h, dh, _), _ = quintic(t / self.duration[:, None], self.duration[:, None])
-        step = self.end - self.start
-        step[:, 0] = 0.0  # the root's orientation is not prescribed
+        (h, dh), step, braked = self.weights(t)
         e = self.start + step[:, None] * h[..., None, None]
         de = step[:, None] * dh[..., None, None]
-        if np.any(self.rate):  # the take-off rates, braked to rest by t = T
-            b, db = launch(t / self.brake[:, None], self.brake[:, None])
+        if braked is not None:  # the take-off rates, braked to rest by t = T
+            b, db = braked
             e = e + self.rate * b[..., None, None]
             de = de + self.rate * db[..., None, None]
         return e, de
+
+    def weights(self, t):
+        """:meth:`at`'s parts at times ``t`` (K, N), s: the quintic's ``H`` and ``H'`` (K, N),
+        the steps ``p1 - p0`` (K, J, 3) rad (row 0 zero: the root's orientation is not
+        prescribed) and the launch term's ``T_b B`` and its rate (K, N) (:func:`launch`;
+        None without take-off rates)."""
+        t = np.asarray(t, dtype=float)
+        (h, dh, _), _ = quintic(t / self.duration[:, None], self.duration[:, None])
+        step = self.end - self.start
+        step[:, 0] = 0.0
+        if not np.any(self.rate):
+            return (h, dh), step, None
+        return (h, dh), step, launch(t / self.brake[:, None], self.brake[:, None])
 
 
 def launch(u, duration):
