@@ -439,12 +439,18 @@ def _touchdown(
         d, _ = _distance(_advance(character, takeoff, shape, q0, t0, dt, held)[1], scene)
         return _touches(d, armed), _gap(d, armed)
 
-    if held is not None and not (scene.boxes or REFERENCE[0]):  # compiled, the same bits
+    fast = held is not None and not (scene.boxes or REFERENCE[0])  # compiled, the same bits
+    if fast:
         fall = (takeoff.com[1], takeoff.com_velocity[1], 0.5 * takeoff.gravity[1])
         args = (held, takeoff.angular_momentum, q0, t0, armed, fall, scene.ground_height)
         probe = inair_nb.ground_probe(*args)
     hi = first_touch(probe, out.h, ends, iterations)
-    q, x = _advance(character, takeoff, shape, q0, t0, hi, held)
+    if fast:  # :func:`_advance`'s points from the compiled orientations
+        probe(hi)
+        x = np.einsum("kab,kpb->kpa", matrix(probe.q), held.r[:, 0])
+        q, x = probe.q, _parabola(takeoff, t0 + hi)[:, None] + x
+    else:
+        q, x = _advance(character, takeoff, shape, q0, t0, hi, held)
     d, which = _distance(x, scene)
     first = np.argmin(np.where(armed | (d < -CLEARANCE), d, np.inf), axis=-1)
     out.time[rows], out.rotation[rows] = t0 + hi, q

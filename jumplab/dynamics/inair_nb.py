@@ -160,17 +160,18 @@ def probe_ground(q0, inv, rel, ang, dt, t, fall, r, armed, limits):
     batched rates: ``inv`` (K, 3, 9), ``rel`` (K, 3, 3) the shape's constant state),
     its CoM's height at ``t`` (K,) s after take-off (``fall`` = the take-off height,
     vertical velocity and half gravity, as :func:`.inair._parabola` adds them) and its
-    points' heights (``r`` (K, P, 3)): whether one touches and the gap (K,) each."""
+    points' heights (``r`` (K, P, 3)): whether one touches, the gap (K,) each and the
+    orientations (K, 4)."""
     k = q0.shape[0]
-    touch, gap = np.empty(k, dtype=np.bool_), np.empty(k)
-    q, d = np.empty(4), np.empty(r.shape[1])
+    touch, gap, q = np.empty(k, dtype=np.bool_), np.empty(k), np.empty((k, 4))
+    d = np.empty(r.shape[1])
     a, b, c, e, s = np.empty(4), np.empty(4), np.empty(4), np.empty(4), np.empty(4)
     y0, vy, half = fall
     for row in range(k):
-        _rk4_row(q0[row], inv[row], rel[row], ang, dt[row], 0, True, q, a, b, c, e, s)
+        _rk4_row(q0[row], inv[row], rel[row], ang, dt[row], 0, True, q[row], a, b, c, e, s)
         rise = y0 + vy * t[row] + half * t[row] * t[row]
-        touch[row], gap[row] = _heights(q, rise, r[row], limits, armed[row], d)
-    return touch, gap
+        touch[row], gap[row] = _heights(q[row], rise, r[row], limits, armed[row], d)
+    return touch, gap, q
 
 
 def stepper(rows, s, chunk, q, steps, scalar_rows):
@@ -209,7 +210,8 @@ def ground_probe(held, ang, q0, t0, armed, fall, ground):
     still (``held``, their :func:`.inair._shape_state` at one time), compiled
     (:func:`probe_ground`): (touching (K,), gap (K,) m) ``dt`` (K,) s after the
     orientations ``q0`` (K, 4) at ``t0`` (K,) s; ``armed`` (K, P); ``fall`` the take-off
-    CoM's height m, vertical velocity m/s and half gravity m/s^2; ``ground`` m."""
+    CoM's height m, vertical velocity m/s and half gravity m/s^2; ``ground`` m. The
+    orientations of its last call are ``probe.q`` (K, 4)."""
     k = len(q0)
     inv = np.linalg.inv(held.inertia).reshape(k, 1, 9)
     inv, rel = (np.ascontiguousarray(np.repeat(a, 3, axis=1)) for a in (inv, held.h))
@@ -220,7 +222,8 @@ def ground_probe(held, ang, q0, t0, armed, fall, ground):
 
     def probe(dt):
         dt = np.ascontiguousarray(dt, dtype=float)
-        return probe_ground(q0, inv, rel, ang, dt, t0 + dt, fall, r, *args)
+        touch, gap, probe.q = probe_ground(q0, inv, rel, ang, dt, t0 + dt, fall, r, *args)
+        return touch, gap
 
     return probe
 
