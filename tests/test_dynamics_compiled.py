@@ -93,6 +93,7 @@ def test_compiled_flights_are_the_numpy_ones(monkeypatch, rows, duration, h, rec
     orientations, bit for bit, on the compiled path."""
     takeoff, shape = _flights(duration)
     keys = ("time", "point", "solid", "where", "on_top", "rotation", "steps")
+    monkeypatch.setattr(inair, "_FLOWN", [])  # fly them, not the kept flights
     probes, states = [], []
     real_probe, real_state = inair_nb.ground_probe, inair_nb.mass_state
     monkeypatch.setattr(inair_nb, "ground_probe", lambda *a: probes.append(1) or real_probe(*a))
@@ -107,6 +108,9 @@ def test_compiled_flights_are_the_numpy_ones(monkeypatch, rows, duration, h, rec
     assert (fast.time.min() > duration) == (duration < 0.5)
     for k in keys[: 7 if record else 6]:
         np.testing.assert_array_equal(getattr(fast, k), getattr(slow, k), err_msg=k)
+    again = inair.fly_shaped(CH, takeoff, shape.take(rows), jl.Scene(), record=record, h=h)
+    assert len(states) == n and again.time is not slow.time  # kept, a copy
+    np.testing.assert_array_equal(again.time, slow.time)
 
 
 def test_compiled_shape_state_is_the_numpy_one():

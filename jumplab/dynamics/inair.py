@@ -33,6 +33,7 @@ instant found inside the sub-step by :func:`.flight.first_touch`), as in :mod:`.
 
 from __future__ import annotations
 
+import pickle
 from dataclasses import dataclass
 from types import SimpleNamespace
 
@@ -276,8 +277,26 @@ def fly_shaped(character, takeoff, shape, scene, t_max=2.0, record=False, iterat
     that point, ``on_top`` (K,) whether it touched from above (the ground or a box's
     top, :meth:`jumplab.Scene.on_top`; a box's side is a collision), ``rotation`` (K, 4)
     root quaternion (w, x, y, z) at touch-down, ``steps`` (n, K, 4) when recorded
-    (every sub-step from take-off, to touch-down or somewhat past it).
+    (every sub-step from take-off, to touch-down or somewhat past it). The last few
+    flights are kept (:data:`_FLOWN`): the same arguments again give a copy of the result.
     """
+    args = (vars(takeoff), vars(shape), scene, t_max, record, iterations, h, REFERENCE[0])
+    key = pickle.dumps(args)
+    flown = next((f for c, k, f in _FLOWN if c is character and k == key), None)
+    if flown is None:
+        flown = _fly(character, takeoff, shape, scene, t_max, record, iterations, h)
+        _FLOWN[:] = [(character, key, flown)] + _FLOWN[:3]
+    copy = {k: np.copy(v) if isinstance(v, np.ndarray) else v for k, v in vars(flown).items()}
+    return SimpleNamespace(**copy)
+
+
+#: The last flights of :func:`fly_shaped` (character, arguments, result): a planner flies
+#: its chosen trajectory again to record it, and the jump flies it once more for frames.
+_FLOWN = []
+
+
+def _fly(character, takeoff, shape, scene, t_max, record, iterations, h):
+    """:func:`fly_shaped` (its arguments)."""
     k = len(shape)
     q = np.tile(takeoff.rotation, (k, 1))
     s0 = _shape_state(character, shape, np.zeros((k, 1)))
