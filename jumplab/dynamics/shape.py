@@ -110,5 +110,6 @@ def launch(u, duration):
     no acceleration and stops, held, at ``T``; it peaks at ``B(1/3) = 16/81``).
     """
     u = np.clip(np.asarray(u, dtype=float), 0.0, 1.0)
-    b = u - 6 * u**3 + 8 * u**4 - 3 * u**5
-    return duration * b, 1 - 18 * u**2 + 32 * u**3 - 15 * u**4
+    u3, u4 = u**3, u**4  # each power once (the same bits each time)
+    b = u - 6 * u3 + 8 * u4 - 3 * u**5
+    return duration * b, 1 - 18 * u**2 + 32 * u3 - 15 * u4

@@ -28,15 +28,16 @@ def quintic(s, duration):
     """
     s = np.clip(np.asarray(s, dtype=float), 0.0, 1.0)
     t = np.asarray(duration, dtype=float)
+    s2, s3, s4, s5 = s**2, s**3, s**4, s**5  # each power once (the same bits each time)
     h = (
-        10 * s**3 - 15 * s**4 + 6 * s**5,
-        (30 * s**2 - 60 * s**3 + 30 * s**4) / t,
-        (60 * s - 180 * s**2 + 120 * s**3) / t**2,
+        10 * s3 - 15 * s4 + 6 * s5,
+        (30 * s2 - 60 * s3 + 30 * s4) / t,
+        (60 * s - 180 * s2 + 120 * s3) / t**2,
     )
     g = (
-        t * (-4 * s**3 + 7 * s**4 - 3 * s**5),
-        -12 * s**2 + 28 * s**3 - 15 * s**4,
-        (-24 * s + 84 * s**2 - 60 * s**3) / t,
+        t * (-4 * s3 + 7 * s4 - 3 * s5),
+        -12 * s2 + 28 * s3 - 15 * s4,
+        (-24 * s + 84 * s2 - 60 * s3) / t,
     )
     return h, g
 
