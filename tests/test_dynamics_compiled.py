@@ -236,3 +236,21 @@ def test_compiled_push_is_the_numpy_one(monkeypatch, active):
     for a, b in zip(fast.history, slow.history):
         for k in b:
             np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+
+
+def test_warm_up_compiles_every_flight_kernel(monkeypatch):
+    """After :func:`.jit.warm_up`, flights (one row, pairs, batches, the scan) add no new
+    signature to any compiled kernel: numba compiles nothing in a timed run."""
+    from jumplab.dynamics import jit
+
+    jit.warm_up(CH)
+    monkeypatch.setattr(inair, "_FLOWN", [])
+
+    def signatures():
+        return {id(k): len(k.dispatcher.signatures) for k in jit.KERNELS if k.dispatcher}
+
+    before = signatures()
+    for rows, duration, h, record in FLIGHTS:
+        takeoff, shape = _flights(duration)
+        inair.fly_shaped(CH, takeoff, shape.take(rows), jl.Scene(), record=record, h=h)
+    assert signatures() == before and len(before) == len(jit.KERNELS)
