@@ -243,6 +243,8 @@ class JumpPair:
     jobs : DynamicJobs
         Its keys are ``(k, target)``: the dynamic mode does not read ``t_air`` or
         ``t_windup`` (the planner chooses the flight).
+    thesis_results : ResultCache
+        The thesis jumps, by ``(k, spec)`` (:meth:`thesis`).
     """
 
     def __init__(self, character=None, cache_size=CACHE_SIZE):
@@ -250,6 +252,7 @@ class JumpPair:
 
         self.character = character or thesis_character
         self.jobs = DynamicJobs(self._dynamic, cache_size)
+        self.thesis_results = ResultCache(cache_size)
 
     @staticmethod
     def key(k, spec) -> tuple:
@@ -262,9 +265,19 @@ class JumpPair:
         return simulate(self.character(k), JumpSpec(target=target, physics="dynamic"))
 
     def thesis(self, k, spec):
+        """The thesis jump of ``spec`` at spring constant ``k`` N/m, simulated once per
+        (k, spec) while it is among the :data:`CACHE_SIZE` last asked for: a slider moved
+        back and forth (notebook 07) redraws without re-simulating (about 70-100 ms of
+        CPU a move). ``simulate`` is deterministic, so a kept result is the one it would
+        return again; a JumpError (bad input) is raised each time, never kept."""
         from .controller import simulate
 
-        return simulate(self.character(k), spec)
+        key = (float(k), spec)
+        result = self.thesis_results.get(key)
+        if result is None:
+            result = simulate(self.character(k), spec)
+            self.thesis_results.put(key, result)
+        return result
 
     def outcomes(self, k, spec, physics):
         """``{label: outcome}`` of the jumps ``physics`` asks for ("thesis", "dynamic" or

@@ -23,15 +23,19 @@ from __future__ import annotations
 import contextlib
 import io
 import math
+import struct
 import threading
+import zlib
 
-__all__ = ["png"]
+__all__ = ["png", "encode"]
 
 #: Renderers kept per thread, by (width, height, dpi): one, the last picture's (a live
 #: widget redraws at one size; a renderer of a large picture holds tens of MB).
-_MAX_RENDERERS = 1
+_MAX_RENDERERS = 2
 #: Shaped strings kept (a string's layout is a few glyph records).
 _MAX_LAYOUTS = 4096
+#: zlib level of the pictures (1: fastest; a slider's picture is sent once, locally).
+PNG_LEVEL = 1
 
 _LOCAL = threading.local()
 
@@ -62,7 +66,6 @@ def _png_at_dpi(fig, memo) -> tuple[bytes, int]:
     """(PNG bytes, width in device pixels) of ``fig`` at its current dpi (see :func:`png`)."""
     import matplotlib
     import numpy as np
-    from PIL import Image
 
     canvas = _canvas_class()(fig)
     drawn = not memo.get("grows", False)
@@ -80,20 +83,52 @@ def _png_at_dpi(fig, memo) -> tuple[bytes, int]:
     buf = io.BytesIO()
     memo["grows"] = x0 < 0 or y0 < 0 or x1 > w or y1 > h
     if memo["grows"]:
+        # savefig's tight crop, its raw RGBA buffer (drawn by the kept renderer of that size)
         fig.savefig(
             buf,
-            format="png",
+            format="rgba",
             dpi=fig.dpi,
             bbox_inches=tight.padded(matplotlib.rcParams["savefig.pad_inches"]),
-            metadata={"Software": None},
-            pil_kwargs={"compress_level": 1},
         )
-        return buf.getvalue(), Image.open(io.BytesIO(buf.getvalue())).width
+        width, height = int(canvas.renderer.width), int(canvas.renderer.height)
+        pixels = np.frombuffer(buf.getvalue(), np.uint8).reshape(height, width, 4)
+        return encode(pixels), width
     if not drawn:
         canvas.draw()
-    pixels = np.asarray(canvas.buffer_rgba())[h - y1 : h - y0, x0:x1]
-    Image.fromarray(pixels).save(buf, format="png", compress_level=1)
-    return buf.getvalue(), x1 - x0
+    return encode(np.asarray(canvas.buffer_rgba())[h - y1 : h - y0, x0:x1]), x1 - x0
+
+
+def encode(pixels, level=PNG_LEVEL) -> bytes:
+    """RGBA ``pixels`` (rows top first, uint8, any row stride) as an 8-bit RGBA PNG.
+
+    Every row gets PNG's "Up" filter (its difference from the row above: a figure's rows
+    repeat, so this is mostly zeros) and the whole is deflated at ``level``: about half
+    the CPU of PIL's encoder at level 1 (which tries five filters on every row) for about
+    the same size. Lossless: the decoded pixels are ``pixels``.
+    """
+    import numpy as np
+
+    height, width, _ = pixels.shape
+    rows = pixels.reshape(height, 4 * width)
+    lines = np.empty((height, 4 * width + 1), np.uint8)
+    lines[:, 0] = 2  # filter type 2, "Up"
+    lines[0, 1:] = rows[0]
+    np.subtract(rows[1:], rows[:-1], out=lines[1:, 1:])  # uint8: modulo 256, as PNG wants
+    header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)  # 8 bit RGBA, no interlace
+    return b"".join(
+        (
+            b"\x89PNG\r\n\x1a\n",
+            _chunk(b"IHDR", header),
+            _chunk(b"IDAT", zlib.compress(lines, level)),
+            _chunk(b"IEND", b""),
+        )
+    )
+
+
+def _chunk(kind: bytes, data: bytes) -> bytes:
+    """One PNG chunk: length, type, data, CRC-32 of type and data."""
+    crc = zlib.crc32(kind + data) & 0xFFFFFFFF
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", crc)
 
 
 def _axes_of(fig):

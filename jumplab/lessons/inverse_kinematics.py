@@ -1,7 +1,8 @@
 """Helpers for notebook 05 (inverse kinematics, thesis section 3.4).
 
 :func:`leg_targets` makes the reachable ankle targets the notebook's convergence
-table and the benchmarks (:mod:`jumplab.bench`, :mod:`jumplab.reproduce`) solve.
+table and the benchmarks (:mod:`jumplab.bench`, :mod:`jumplab.reproduce`) solve;
+:class:`PosesPicture` is the picture of the notebook's widget.
 """
 
 from __future__ import annotations
@@ -9,8 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..ik import _chain_fk
+from ..viz import diagrams
 
-__all__ = ["leg_targets"]
+__all__ = ["leg_targets", "PosesPicture"]
 
 
 def leg_targets(sk, n, seed, knee_deg):
@@ -55,3 +57,26 @@ def leg_targets(sk, n, seed, knee_deg):
     hip = np.zeros((n, 3))
     targets = _chain_fk(hip, eye, sk.offsets[chain_ix], e)[0][:, -1]
     return chain_ix, hip, eye, targets, e
+
+
+class PosesPicture(diagrams.RedrawnFigure):
+    """Notebook 05's widget picture: the exact pose (grey) and the CCD pose (blue) of the
+    legs, from the side (left) and the front (right), x from -0.6 to 0.6 m.
+
+    ``picture(character, exact, ccd)`` with two (J, 3) poses in m returns the Figure,
+    drawn the first time and moved in place after (:class:`RedrawnFigure`).
+    """
+
+    figsize = (7, 3.5)
+    views = ("side", "front")
+
+    def build(self, fig, character, exact, ccd):
+        for ax, view in zip(fig.subplots(1, 2), self.views):
+            diagrams.skeleton_2d(character, exact, view, ax=ax, color="0.6")
+            diagrams.skeleton_2d(character, ccd, view, ax=ax, color="#1565c0")
+            ax.set_xlim(-0.6, 0.6)
+
+    def move(self, fig, character, exact, ccd):
+        for ax, view in zip(fig.axes, self.views):
+            n = diagrams.move_skeleton_2d(ax.lines, character, exact, view)
+            diagrams.move_skeleton_2d(ax.lines[n:], character, ccd, view)

@@ -10,7 +10,15 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["joint_spring", "skeleton_2d", "support_polygon", "ccd_steps"]
+__all__ = [
+    "joint_spring",
+    "skeleton_2d",
+    "move_skeleton_2d",
+    "support_polygon",
+    "move_support_polygon",
+    "ccd_steps",
+    "RedrawnFigure",
+]
 
 _VIEWS = {"side": (2, 1), "front": (0, 1), "top": (0, 2)}
 
@@ -57,31 +65,49 @@ def skeleton_2d(
 ):
     """Draw a pose (J, 3) as bones between each joint and its parent, in a 2-D view."""
     ax = _ax(ax)
-    skel = character.skeleton
-    i, j = _VIEWS[view]
-    p = np.asarray(positions, dtype=float)
-    helpers = {n for n in skel.names if n.startswith(("ilium", "sole"))}
-    first = True
-    for k in range(1, len(skel)):
-        if skel.names[k] in helpers:
-            continue
-        q = skel.parents[k]
+    bones, joint_xy = _skeleton_xy(character, positions, view)
+    for n, (x, y) in enumerate(bones):
         ax.plot(
-            [p[q, i], p[k, i]],
-            [p[q, j], p[k, j]],
+            x,
+            y,
             color=color,
             alpha=alpha,
             lw=2,
             solid_capstyle="round",
-            label=label if first else None,
+            label=label if n == 0 else None,
         )
-        first = False
     if joints:
-        ax.plot(p[:, i], p[:, j], "o", color=color, alpha=alpha, ms=3)
+        ax.plot(*joint_xy, "o", color=color, alpha=alpha, ms=3)
     ax.set_aspect("equal")
     ax.set_xlabel({"side": "forward z (m)", "front": "sideways x (m)", "top": "x (m)"}[view])
     ax.set_ylabel("z (m)" if view == "top" else "height y (m)")
     return ax
+
+
+def _skeleton_xy(character, positions, view):
+    """The (x, y) in m of each bone :func:`skeleton_2d` draws (joint to parent, the
+    ilium and sole helpers left out) and of the joints, in ``view``."""
+    skel = character.skeleton
+    i, j = _VIEWS[view]
+    p = np.asarray(positions, dtype=float)
+    bones = [
+        ([p[skel.parents[k], i], p[k, i]], [p[skel.parents[k], j], p[k, j]])
+        for k in range(1, len(skel))
+        if not skel.names[k].startswith(("ilium", "sole"))
+    ]
+    return bones, (p[:, i], p[:, j])
+
+
+def move_skeleton_2d(lines, character, positions, view="side"):
+    """Move the lines :func:`skeleton_2d` drew (its bones, then its joints if drawn, in
+    that order) to a new pose, in place: the picture of drawing it anew, without new
+    artists (a live widget's redraw, issue 14). Returns how many lines it moved."""
+    bones, joint_xy = _skeleton_xy(character, positions, view)
+    moved = 0
+    for line, xy in zip(lines, [*bones, joint_xy]):
+        line.set_data(*xy)
+        moved += 1
+    return moved
 
 
 def support_polygon(corners, com, centre=None, ax=None):
@@ -105,6 +131,22 @@ def support_polygon(corners, com, centre=None, ax=None):
     return ax
 
 
+def move_support_polygon(ax, corners, com, centre=None):
+    """Move what :func:`support_polygon` drew on ``ax`` (the first polygon, lines and
+    annotation of the Axes) to new corners, CoM and centre (m), in place: the picture of
+    drawing it anew (a live widget's redraw, issue 14)."""
+    c = np.asarray(corners, dtype=float)
+    loop = np.vstack([c, c[:1]])
+    ax.patches[0].set_xy(np.column_stack((loop[:, 0], loop[:, 2])))
+    lines = list(ax.lines)
+    if centre is not None:
+        lines.pop(0).set_data([centre[0]], [centre[2]])
+        arrow = ax.texts[0]
+        arrow.xy = (com[0], com[2])
+        arrow.set_position((centre[0], centre[2]))
+    lines[0].set_data([com[0]], [com[2]])
+
+
 def ccd_steps(points_history, target, ax=None):
     """Draw the successive poses of a planar chain during CCD, lightest first, and the target."""
     ax = _ax(ax)
@@ -117,3 +159,40 @@ def ccd_steps(points_history, target, ax=None):
     ax.set_aspect("equal")
     ax.legend(fontsize=8)
     return ax
+
+
+class RedrawnFigure:
+    """A live widget's figure drawn once and then moved in place (issue 14).
+
+    Subclasses give ``figsize`` (in) and two methods of the same arguments:
+    ``build(fig, *args)`` draws the picture on a new Figure the first time, and
+    ``move(fig, *args)`` moves the artists it drew (``set_data``, ``set_xy``) on every
+    later call. Each Axes' data limits are then recomputed and its autoscaled limits
+    updated, so the picture is the one ``build`` would draw anew, without the new
+    Figure, Axes, ticks and lines a redraw of notebooks 04 and 05 spent a third of its
+    CPU time on. The Figure is not pyplot's (a notebook cell does not show it by itself).
+    """
+
+    figsize = (6.4, 4.8)
+
+    def __init__(self):
+        self.fig = None
+
+    def __call__(self, *args):
+        if self.fig is None:
+            from matplotlib.figure import Figure
+
+            self.fig = Figure(figsize=self.figsize)
+            self.build(self.fig, *args)
+        else:
+            self.move(self.fig, *args)
+            for ax in self.fig.axes:
+                ax.relim()
+                ax.autoscale_view()
+        return self.fig
+
+    def build(self, fig, *args):  # pragma: no cover - every subclass has its own
+        raise NotImplementedError
+
+    def move(self, fig, *args):  # pragma: no cover - every subclass has its own
+        raise NotImplementedError

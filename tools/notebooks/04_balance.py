@@ -22,6 +22,7 @@ import numpy as np
 
 import jumplab as jl
 from jumplab import balance, ik
+from jumplab.lessons.balance import BalancePicture
 from jumplab.viz import diagrams
 
 ch = jl.thesis_character()
@@ -82,6 +83,10 @@ plt.show()
 
 
 # %%
+# the widget's figure, drawn once and then moved in place (a redraw is faster)
+picture = BalancePicture()
+
+
 def balance_view(dx, dz, depth, spine_pitch, spine_roll):
     pelvis = sk.offsets[0] + np.array([dx, -depth, dz])
     upper = sk.rest_pose()
@@ -96,13 +101,8 @@ def balance_view(dx, dz, depth, spine_pitch, spine_roll):
             "move the pelvis back towards the feet"
         )
     b = balance.character_balance(ch, pos[0])
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(8, 4))
-    diagrams.support_polygon(b["corners"], b["com"], balance.polygon_centre(b["corners"]), ax=a1)
-    a1.set_xlim(-0.3, 0.3)
-    a1.set_ylim(-0.3, 0.3)
-    diagrams.skeleton_2d(ch, pos[0], "side", ax=a2)
-    a2.plot(b["com"][2], b["com"][1], "o", color="#c62828")
-    a2.set_xlim(-0.6, 0.6)
+    # top view: diagrams.support_polygon; side view: diagrams.skeleton_2d and the CoM
+    fig = picture(ch, b, pos[0])
     verdict = "balanced" if b["inside"] else "NOT balanced"
     return fig, f"balance error (x, z) = {np.round(b['error'] * 100, 1)} cm: {verdict}"
 

@@ -23,7 +23,7 @@ import pandas as pd
 
 import jumplab as jl
 from jumplab import ik
-from jumplab.lessons.inverse_kinematics import leg_targets
+from jumplab.lessons.inverse_kinematics import PosesPicture, leg_targets
 from jumplab.viz import diagrams
 
 ch = jl.thesis_character()
@@ -142,15 +142,16 @@ def overreach(pelvis):
     return max(np.linalg.norm(h - stance.ankle[s]) for h, s in zip(hips, "lr")) - leg
 
 
+# the widget's figure, drawn once and then moved in place (a redraw is faster)
+picture = PosesPicture()
+
+
 def ik_view(x, depth, z, sweeps):
     pelvis = sk.offsets[0] + np.array([x, -depth, z])
     e, pos, err, foot_err, its = ik.solve_legs(ch, pelvis, stance, max_iter=int(sweeps))
     exact = jl.sampling.solve_legs_analytic(ch, pelvis, stance)
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(7, 3.5))
-    for a, view in ((a1, "side"), (a2, "front")):
-        diagrams.skeleton_2d(ch, exact[1][0], view, ax=a, color="0.6")
-        diagrams.skeleton_2d(ch, pos[0], view, ax=a, color="#1565c0")
-        a.set_xlim(-0.6, 0.6)
+    # side and front views: diagrams.skeleton_2d of the exact pose (grey) and CCD's (blue)
+    fig = picture(ch, exact[1][0], pos[0])
     if not exact[4][0]:
         gap = overreach(pelvis)
         why = (
