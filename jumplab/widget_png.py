@@ -2,13 +2,15 @@
 
 A slider's redraw is mostly matplotlib laying out and drawing text and ticks (issue 14:
 01-07 spent 50-300 ms of CPU a move, three quarters of it in the picture). Four things
-matplotlib repeats on every new figure are done once here, none of which changes a pixel
-(tests/test_widgets.py compares the pixels with a plain draw's; the 107 pictures of
-notebooks 01-07 stepped by ``jumplab.bench_widgets`` kept their PNG bytes):
+matplotlib repeats on every new figure are done once here, and the PNG is written by
+:func:`encode`, none of which changes a pixel (tests/test_widgets.py compares the pixels
+with a plain draw's; the 108 pictures of notebooks 01-07 stepped by
+``jumplab.bench_widgets`` kept their pixels):
 
-* the Agg renderer of the last picture is kept (per thread), so matplotlib's cache
-  of text extents, keyed by renderer, serves the next redraw: the tick labels, titles and
-  labels a redraw repeats are not measured again;
+* the Agg renderers of the last picture are kept (per thread: the figure's size and, for
+  a picture that grows past its figure, savefig's), so matplotlib's cache of text
+  extents, keyed by renderer, serves the next redraw: the tick labels, titles and labels
+  a redraw repeats are not measured again;
 * the shaping of a string (FreeType's layout of its glyphs, which depends only on the
   string, the font, its size and the dpi) is cached by those, so a repeated label is only
   rasterized; so are a font's heights (ascent, descent, line gap), asked for every text;
@@ -29,8 +31,9 @@ import zlib
 
 __all__ = ["png", "encode"]
 
-#: Renderers kept per thread, by (width, height, dpi): one, the last picture's (a live
-#: widget redraws at one size; a renderer of a large picture holds tens of MB).
+#: Renderers kept per thread, by (width, height, dpi): the last picture's two (its
+#: figure's size and, when it grows past it, savefig's; a live widget redraws at one
+#: size; a renderer of a large picture holds tens of MB).
 _MAX_RENDERERS = 2
 #: Shaped strings kept (a string's layout is a few glyph records).
 _MAX_LAYOUTS = 4096
@@ -45,12 +48,13 @@ def png(fig, density, memo=None) -> tuple[bytes, int]:
     artists plus 0.1 in, and its width in CSS pixels (``figsize`` x ``dpi`` when uncropped).
 
     Like ``savefig(..., bbox_inches="tight")`` but drawn once instead of twice and
-    compressed fast (level 1): about a third faster for a slider's redraw. A figure whose
+    written by :func:`encode`: about a third faster for a slider's redraw. A figure whose
     artists stick out of it falls back to ``savefig`` (which grows the canvas), given the
-    tight box already measured (so it does not lay the figure out again) and the same
-    fast compression: the same pixels as ``bbox_inches="tight"``. ``memo`` (a dict kept
-    by a live widget) remembers whether the last picture grew: then the figure is only
-    laid out, not drawn, before its tight box is measured (savefig draws it)."""
+    tight box already measured (so it does not lay the figure out again), for its raw
+    pixels, written by :func:`encode`: the same pixels as ``bbox_inches="tight"``.
+    ``memo`` (a dict kept by a live widget) remembers whether the last picture grew: then
+    the figure is only laid out, not drawn, before its tight box is measured (savefig
+    draws it)."""
     css_dpi = fig.dpi
     fig.set_dpi(css_dpi * density)
     memo = {} if memo is None else memo
