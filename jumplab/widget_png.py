@@ -37,6 +37,9 @@ __all__ = ["png", "encode"]
 _MAX_RENDERERS = 2
 #: Shaped strings kept (a string's layout is a few glyph records).
 _MAX_LAYOUTS = 4096
+#: Pictures drawn the long way (laid out, then drawn) after the last one's box was
+#: guessed wrong (05's and 07's boxes move with every move; 04's stays).
+GUESS_PAUSE = 8
 #: zlib level of the pictures (1: fastest; a slider's picture is sent once, locally).
 PNG_LEVEL = 1
 
@@ -52,9 +55,12 @@ def png(fig, density, memo=None) -> tuple[bytes, int]:
     artists stick out of it falls back to ``savefig`` (which grows the canvas), given the
     tight box already measured (so it does not lay the figure out again), for its raw
     pixels, written by :func:`encode`: the same pixels as ``bbox_inches="tight"``.
-    ``memo`` (a dict kept by a live widget) remembers whether the last picture grew: then
-    the figure is only laid out, not drawn, before its tight box is measured (savefig
-    draws it)."""
+    ``memo`` (a dict kept by a live widget) remembers whether the last picture grew and
+    its box: then the figure is drawn at once at that box and its own box measured after;
+    when it is the same crop (the same corner and size in pixels: a slider that moves a
+    line, not the layout) the picture is done in one draw, else the figure is laid out
+    (not drawn) before its tight box is measured and savefig draws it, and the guess
+    pauses for :data:`GUESS_PAUSE` pictures."""
     css_dpi = fig.dpi
     fig.set_dpi(css_dpi * density)
     memo = {} if memo is None else memo
@@ -68,10 +74,18 @@ def png(fig, density, memo=None) -> tuple[bytes, int]:
 
 def _png_at_dpi(fig, memo) -> tuple[bytes, int]:
     """(PNG bytes, width in device pixels) of ``fig`` at its current dpi (see :func:`png`)."""
-    import matplotlib
     import numpy as np
 
     canvas = _canvas_class()(fig)
+    if memo.get("grows", False) and "grown box" in memo and memo.get("skip", 0) == 0:
+        # the last picture grew: draw at its box at once, then check that this figure's
+        # own box is that one (savefig's pixels at the box the layout gives); else redo,
+        # and do not guess for the next GUESS_PAUSE pictures (their boxes move)
+        pixels = _grown_pixels(fig, canvas, memo["grown box"])
+        if _same_crop(_grown_box(fig, canvas.get_renderer()), memo["grown box"], fig.dpi):
+            return encode(pixels), pixels.shape[1]
+        memo["skip"] = GUESS_PAUSE + 1
+    memo["skip"] = max(0, memo.get("skip", 0) - 1)
     drawn = not memo.get("grows", False)
     if drawn:
         canvas.draw()
@@ -84,22 +98,49 @@ def _png_at_dpi(fig, memo) -> tuple[bytes, int]:
     w, h = int(round(fig.bbox.width)), int(round(fig.bbox.height))
     x0, y0 = int(np.floor(box.x0 * fig.dpi)), int(np.floor(box.y0 * fig.dpi))
     x1, y1 = int(np.ceil(box.x1 * fig.dpi)), int(np.ceil(box.y1 * fig.dpi))
-    buf = io.BytesIO()
     memo["grows"] = x0 < 0 or y0 < 0 or x1 > w or y1 > h
+    if not memo["grows"]:
+        memo.pop("grown box", None)
+        memo.pop("skip", None)
     if memo["grows"]:
-        # savefig's tight crop, its raw RGBA buffer (drawn by the kept renderer of that size)
-        fig.savefig(
-            buf,
-            format="rgba",
-            dpi=fig.dpi,
-            bbox_inches=tight.padded(matplotlib.rcParams["savefig.pad_inches"]),
-        )
-        width, height = int(canvas.renderer.width), int(canvas.renderer.height)
-        pixels = np.frombuffer(buf.getvalue(), np.uint8).reshape(height, width, 4)
-        return encode(pixels), width
+        memo["grown box"] = _grown_box(fig, None, tight)
+        pixels = _grown_pixels(fig, canvas, memo["grown box"])
+        return encode(pixels), pixels.shape[1]
     if not drawn:
         canvas.draw()
     return encode(np.asarray(canvas.buffer_rgba())[h - y1 : h - y0, x0:x1]), x1 - x0
+
+
+def _grown_box(fig, renderer, tight=None):
+    """The box (in) savefig's ``bbox_inches="tight"`` crops ``fig`` to: its tight box
+    (measured with ``renderer`` unless given) padded by ``savefig.pad_inches``."""
+    import matplotlib
+
+    tight = fig.get_tightbbox(renderer) if tight is None else tight
+    return tight.padded(matplotlib.rcParams["savefig.pad_inches"]).frozen()
+
+
+def _same_crop(box, other, dpi) -> bool:
+    """Whether savefig draws the same pixels cropped to ``box`` and to ``other`` (in):
+    the same lower left corner (it shifts every artist by it) and the same canvas size
+    in whole pixels (the figure's own transform does not depend on the crop's size, and
+    its background covers the canvas either way)."""
+    size = (int(box.width * dpi), int(box.height * dpi))
+    return box.p0.tolist() == other.p0.tolist() and size == (
+        int(other.width * dpi),
+        int(other.height * dpi),
+    )
+
+
+def _grown_pixels(fig, canvas, box):
+    """RGBA pixels of savefig's crop of ``fig`` to ``box`` (in), which may reach past the
+    figure: its raw buffer, drawn by the kept renderer of that size."""
+    import numpy as np
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="rgba", dpi=fig.dpi, bbox_inches=box)
+    width, height = int(canvas.renderer.width), int(canvas.renderer.height)
+    return np.frombuffer(buf.getvalue(), np.uint8).reshape(height, width, 4)
 
 
 def encode(pixels, level=PNG_LEVEL) -> bytes:

@@ -107,3 +107,49 @@ def test_the_thesis_jumps_are_kept_per_spring_and_spec():
     other = pair.thesis(40000.0, spec)
     assert other is not first and pair.thesis(20000.0, jl.JumpSpec(target=(0, 0, 1.1))) is not first
     assert len(pair.thesis_results) == 2 and pair.thesis(20000.0, spec) is not first  # LRU
+
+
+def test_a_grown_picture_drawn_at_the_last_box_has_the_pixels_of_a_tight_savefig():
+    """A picture past its figure is drawn at the last picture's box when its own box
+    gives the same crop (one draw), else the long way; either way it has exactly the
+    pixels of savefig's tight crop, and a wrong guess pauses the guessing."""
+    from matplotlib.figure import Figure
+
+    def figure(y, label):
+        fig = Figure(figsize=(3, 2))
+        ax = fig.subplots()
+        ax.plot([0, 1], [0, y])
+        ax.set_ylim(0, 2)
+        ax.text(1.3, 0.5, label, transform=ax.transAxes)  # outside: the picture grows
+        return fig
+
+    def tight(fig):
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=2 * fig.dpi, bbox_inches="tight")
+        return _pixels(buf.getvalue())
+
+    memo, draws = {}, []
+    import matplotlib.figure as mfig
+
+    draw = mfig.Figure.draw
+
+    def counted(self, renderer):
+        draws.append(1)
+        return draw(self, renderer)
+
+    mfig.Figure.draw = counted
+    try:
+        for y, label, guessed in (
+            (1.0, "a label far outside", False),
+            (1.5, "a label far outside", True),  # the same box: guessed, one draw
+            (0.5, "a longer label, far outside", False),  # a wider box: the long way
+            (1.0, "a longer label, far outside", False),  # paused after the wrong guess
+        ):
+            draws.clear()
+            png, _ = widget_png.png(figure(y, label), 2, memo)
+            drawn = len(draws)  # figure draws (laid out or drawn) of this picture
+            assert memo["grows"] and np.array_equal(_pixels(png), tight(figure(y, label)))
+            assert (drawn == 1) is guessed, (y, label, drawn)
+        assert memo["skip"] == widget_png.GUESS_PAUSE - 1
+    finally:
+        mfig.Figure.draw = draw
