@@ -2,13 +2,15 @@
 
 A slider's redraw is mostly matplotlib laying out and drawing text and ticks (issue 14:
 01-07 spent 50-300 ms of CPU a move, three quarters of it in the picture). Four things
-matplotlib repeats on every new figure are done once here, none of which changes a pixel
-(tests/test_widgets.py compares the pixels with a plain draw's; the 107 pictures of
-notebooks 01-07 stepped by ``jumplab.bench_widgets`` kept their PNG bytes):
+matplotlib repeats on every new figure are done once here, and the PNG is written by
+:func:`encode`, none of which changes a pixel (tests/test_widgets.py compares the pixels
+with a plain draw's; the 108 pictures of notebooks 01-07 stepped by
+``jumplab.bench_widgets`` kept their pixels):
 
-* the Agg renderer of the last picture is kept (per thread), so matplotlib's cache
-  of text extents, keyed by renderer, serves the next redraw: the tick labels, titles and
-  labels a redraw repeats are not measured again;
+* the Agg renderers of the last picture are kept (per thread: the figure's size and, for
+  a picture that grows past its figure, savefig's), so matplotlib's cache of text
+  extents, keyed by renderer, serves the next redraw: the tick labels, titles and labels
+  a redraw repeats are not measured again;
 * the shaping of a string (FreeType's layout of its glyphs, which depends only on the
   string, the font, its size and the dpi) is cached by those, so a repeated label is only
   rasterized; so are a font's heights (ascent, descent, line gap), asked for every text;
@@ -23,15 +25,23 @@ from __future__ import annotations
 import contextlib
 import io
 import math
+import struct
 import threading
+import zlib
 
-__all__ = ["png"]
+__all__ = ["png", "encode"]
 
-#: Renderers kept per thread, by (width, height, dpi): one, the last picture's (a live
-#: widget redraws at one size; a renderer of a large picture holds tens of MB).
-_MAX_RENDERERS = 1
+#: Renderers kept per thread, by (width, height, dpi): the last picture's two (its
+#: figure's size and, when it grows past it, savefig's; a live widget redraws at one
+#: size; a renderer of a large picture holds tens of MB).
+_MAX_RENDERERS = 2
 #: Shaped strings kept (a string's layout is a few glyph records).
 _MAX_LAYOUTS = 4096
+#: Pictures drawn the long way (laid out, then drawn) after the last one's box was
+#: guessed wrong (05's and 07's boxes move with every move; 04's stays).
+GUESS_PAUSE = 8
+#: zlib level of the pictures (1: fastest; a slider's picture is sent once, locally).
+PNG_LEVEL = 1
 
 _LOCAL = threading.local()
 
@@ -41,12 +51,16 @@ def png(fig, density, memo=None) -> tuple[bytes, int]:
     artists plus 0.1 in, and its width in CSS pixels (``figsize`` x ``dpi`` when uncropped).
 
     Like ``savefig(..., bbox_inches="tight")`` but drawn once instead of twice and
-    compressed fast (level 1): about a third faster for a slider's redraw. A figure whose
+    written by :func:`encode`: about a third faster for a slider's redraw. A figure whose
     artists stick out of it falls back to ``savefig`` (which grows the canvas), given the
-    tight box already measured (so it does not lay the figure out again) and the same
-    fast compression: the same pixels as ``bbox_inches="tight"``. ``memo`` (a dict kept
-    by a live widget) remembers whether the last picture grew: then the figure is only
-    laid out, not drawn, before its tight box is measured (savefig draws it)."""
+    tight box already measured (so it does not lay the figure out again), for its raw
+    pixels, written by :func:`encode`: the same pixels as ``bbox_inches="tight"``.
+    ``memo`` (a dict kept by a live widget) remembers whether the last picture grew and
+    its box: then the figure is drawn at once at that box and its own box measured after;
+    when it is the same crop (the same corner and size in pixels: a slider that moves a
+    line, not the layout) the picture is done in one draw, else the figure is laid out
+    (not drawn) before its tight box is measured and savefig draws it, and the guess
+    pauses for :data:`GUESS_PAUSE` pictures."""
     css_dpi = fig.dpi
     fig.set_dpi(css_dpi * density)
     memo = {} if memo is None else memo
@@ -60,11 +74,18 @@ def png(fig, density, memo=None) -> tuple[bytes, int]:
 
 def _png_at_dpi(fig, memo) -> tuple[bytes, int]:
     """(PNG bytes, width in device pixels) of ``fig`` at its current dpi (see :func:`png`)."""
-    import matplotlib
     import numpy as np
-    from PIL import Image
 
     canvas = _canvas_class()(fig)
+    if memo.get("grows", False) and "grown box" in memo and memo.get("skip", 0) == 0:
+        # the last picture grew: draw at its box at once, then check that this figure's
+        # own box is that one (savefig's pixels at the box the layout gives); else redo,
+        # and do not guess for the next GUESS_PAUSE pictures (their boxes move)
+        pixels = _grown_pixels(fig, canvas, memo["grown box"])
+        if _same_crop(_grown_box(fig, canvas.get_renderer()), memo["grown box"], fig.dpi):
+            return encode(pixels), pixels.shape[1]
+        memo["skip"] = GUESS_PAUSE + 1
+    memo["skip"] = max(0, memo.get("skip", 0) - 1)
     drawn = not memo.get("grows", False)
     if drawn:
         canvas.draw()
@@ -77,23 +98,82 @@ def _png_at_dpi(fig, memo) -> tuple[bytes, int]:
     w, h = int(round(fig.bbox.width)), int(round(fig.bbox.height))
     x0, y0 = int(np.floor(box.x0 * fig.dpi)), int(np.floor(box.y0 * fig.dpi))
     x1, y1 = int(np.ceil(box.x1 * fig.dpi)), int(np.ceil(box.y1 * fig.dpi))
-    buf = io.BytesIO()
     memo["grows"] = x0 < 0 or y0 < 0 or x1 > w or y1 > h
+    if not memo["grows"]:
+        memo.pop("grown box", None)
+        memo.pop("skip", None)
     if memo["grows"]:
-        fig.savefig(
-            buf,
-            format="png",
-            dpi=fig.dpi,
-            bbox_inches=tight.padded(matplotlib.rcParams["savefig.pad_inches"]),
-            metadata={"Software": None},
-            pil_kwargs={"compress_level": 1},
-        )
-        return buf.getvalue(), Image.open(io.BytesIO(buf.getvalue())).width
+        memo["grown box"] = _grown_box(fig, None, tight)
+        pixels = _grown_pixels(fig, canvas, memo["grown box"])
+        return encode(pixels), pixels.shape[1]
     if not drawn:
         canvas.draw()
-    pixels = np.asarray(canvas.buffer_rgba())[h - y1 : h - y0, x0:x1]
-    Image.fromarray(pixels).save(buf, format="png", compress_level=1)
-    return buf.getvalue(), x1 - x0
+    return encode(np.asarray(canvas.buffer_rgba())[h - y1 : h - y0, x0:x1]), x1 - x0
+
+
+def _grown_box(fig, renderer, tight=None):
+    """The box (in) savefig's ``bbox_inches="tight"`` crops ``fig`` to: its tight box
+    (measured with ``renderer`` unless given) padded by ``savefig.pad_inches``."""
+    import matplotlib
+
+    tight = fig.get_tightbbox(renderer) if tight is None else tight
+    return tight.padded(matplotlib.rcParams["savefig.pad_inches"]).frozen()
+
+
+def _same_crop(box, other, dpi) -> bool:
+    """Whether savefig draws the same pixels cropped to ``box`` and to ``other`` (in):
+    the same lower left corner (it shifts every artist by it) and the same canvas size
+    in whole pixels (the figure's own transform does not depend on the crop's size, and
+    its background covers the canvas either way)."""
+    size = (int(box.width * dpi), int(box.height * dpi))
+    return box.p0.tolist() == other.p0.tolist() and size == (
+        int(other.width * dpi),
+        int(other.height * dpi),
+    )
+
+
+def _grown_pixels(fig, canvas, box):
+    """RGBA pixels of savefig's crop of ``fig`` to ``box`` (in), which may reach past the
+    figure: its raw buffer, drawn by the kept renderer of that size."""
+    import numpy as np
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="rgba", dpi=fig.dpi, bbox_inches=box)
+    width, height = int(canvas.renderer.width), int(canvas.renderer.height)
+    return np.frombuffer(buf.getvalue(), np.uint8).reshape(height, width, 4)
+
+
+def encode(pixels, level=PNG_LEVEL) -> bytes:
+    """RGBA ``pixels`` (rows top first, uint8, any row stride) as an 8-bit RGBA PNG.
+
+    Every row gets PNG's "Up" filter (its difference from the row above: a figure's rows
+    repeat, so this is mostly zeros) and the whole is deflated at ``level``: about half
+    the CPU of PIL's encoder at level 1 (which tries five filters on every row) for about
+    the same size. Lossless: the decoded pixels are ``pixels``.
+    """
+    import numpy as np
+
+    height, width, _ = pixels.shape
+    rows = pixels.reshape(height, 4 * width)
+    lines = np.empty((height, 4 * width + 1), np.uint8)
+    lines[:, 0] = 2  # filter type 2, "Up"
+    lines[0, 1:] = rows[0]
+    np.subtract(rows[1:], rows[:-1], out=lines[1:, 1:])  # uint8: modulo 256, as PNG wants
+    header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)  # 8 bit RGBA, no interlace
+    return b"".join(
+        (
+            b"\x89PNG\r\n\x1a\n",
+            _chunk(b"IHDR", header),
+            _chunk(b"IDAT", zlib.compress(lines, level)),
+            _chunk(b"IEND", b""),
+        )
+    )
+
+
+def _chunk(kind: bytes, data: bytes) -> bytes:
+    """One PNG chunk: length, type, data, CRC-32 of type and data."""
+    crc = zlib.crc32(kind + data) & 0xFFFFFFFF
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", crc)
 
 
 def _axes_of(fig):
