@@ -82,6 +82,8 @@ __all__ = [
     "HillMuscles",
     "HillState",
     "ANDERSON_2007",
+    "ANDERSON_2007_FLEXION",
+    "flexor_capacity",
     "extensor_parameters",
     "TAU_ACTIVATION",
     "TAU_DEACTIVATION",
@@ -236,6 +238,22 @@ ANDERSON_2007 = {
         "ankle": (0.104, 1.399, 0.424, 0.862, 3.109),
     },
 }
+#: The same table's flexion (dorsiflexion) rows, young adults: hip flexion, knee flexion
+#: and ankle dorsiflexion, same columns; C3 is the flexion of peak *flexion* torque (the
+#: hip flexors peak with the hip 12 deg extended, the dorsiflexors with the ankle 11 deg
+#: plantarflexed). For the 73 kg, 1.75 m man: 142, 109 and 41 N m per leg.
+ANDERSON_2007_FLEXION = {
+    "male": {
+        "hip": (0.113, 0.738, -0.214, 2.095, 4.267),
+        "knee": (0.087, 0.869, 0.522, 2.008, 5.233),
+        "ankle": (0.033, 1.51, -0.187, 0.699, 1.94),
+    },
+    "female": {
+        "hip": (0.127, 0.65, -0.35, 2.136, 4.349),
+        "knee": (0.08, 0.873, 0.635, 1.698, 4.412),
+        "ankle": (0.027, 1.079, -0.302, 0.864, 2.399),
+    },
+}
 #: Gravity in Anderson et al.'s normalisation T0 = C1 m g h, m/s^2.
 ANDERSON_G = 9.81
 #: Reference subjects (de Leva 1996): sex -> (mass kg, stature m).
@@ -268,6 +286,35 @@ def extensor_parameters(joint, sex="male", mass=None, height=None, tendon_strain
             TENDON_STRETCH[joint] if tendon_strain is None else tendon_strain * TENDON_LEVER[joint]
         ),
     }
+
+
+def flexor_capacity(extensors_, phi, omega) -> np.ndarray:
+    """Largest flexion torque (..., M) N m, >= 0, of the flexors matching ``extensors_``.
+
+    The flexors (hip flexors, hamstrings as knee flexors, ankle dorsiflexors) of
+    :data:`ANDERSON_2007_FLEXION` at full activation, tendon taken rigid: ``T0 f_a(phi)
+    f_v(-omega)`` with ``T0 = C1 m g h`` times the extensors' strength. The sex, mass,
+    height and strength are those the extensors were made with: the sex is the row whose
+    extension optimum the extensors have, ``m g h x strength`` their hip ``T0 / C1``.
+
+    Parameters
+    ----------
+    extensors_ : HillMuscles
+        From :func:`extensors` (the names say the joint: ``"hip_l"`` ...).
+    phi : array_like, (..., M)
+        Joint flexion, rad.
+    omega : array_like, (..., M)
+        Extension velocity, rad/s (the flexors shorten while it is negative).
+    """
+    joints = [m.name.split("_")[0] for m in extensors_.muscles]
+    hip = extensors_.muscles[joints.index("hip")]
+    sex = min(ANDERSON_2007, key=lambda s: abs(ANDERSON_2007[s]["hip"][2] - hip.optimum))
+    mgh = hip.t0 / ANDERSON_2007[sex]["hip"][0]
+    rows = np.array([ANDERSON_2007_FLEXION[sex][j] for j in joints])
+    t0 = rows[:, 0] * mgh
+    width, wmax = 0.5 * np.pi / rows[:, 1], rows[:, 4] * (2.0 + 1.0 / CURVATURE)
+    fa = torque_angle(phi, rows[:, 2], width)
+    return t0 * fa * torque_velocity(-np.asarray(omega, dtype=float), wmax)
 
 
 @dataclass

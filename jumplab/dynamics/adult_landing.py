@@ -40,10 +40,11 @@ from itertools import combinations
 
 import numpy as np
 
+from ..hill import flexor_capacity
 from .adult_body import _C, _TO_HILL, FLEX_ROWS
 from .adult_flight import com_state
 
-__all__ = ["GAINS", "LAND_PELVIS", "REST_SPEED", "impact", "land", "allocate"]
+__all__ = ["GAINS", "LAND_PELVIS", "REST_SPEED", "FLEXORS", "impact", "land", "allocate", "capture"]
 
 #: Natural frequency (rad/s) of the CoM's and the pelvis's critically damped approach.
 GAINS = {"com": 6.0, "pelvis": 10.0}
@@ -64,6 +65,8 @@ CENTRE = 0.5
 COP_MARGIN = 0.03
 #: The controller asks for at most this fraction of the friction the ground has.
 FRICTION_USE = 0.7
+#: Whether the landing has the flexors too (hip flexors, hamstrings, dorsiflexors).
+FLEXORS = True
 _FREE = [1, 2, 3]
 #: Active sets of :func:`allocate`'s ten constraints (six bounds, two friction, two CoP)
 #: by size: a three-variable programme's optimum has at most three active.
@@ -112,12 +115,18 @@ def impact(chain, g, gd, v_toe):
 
 
 def _capacity(chain, g, gd):
-    """Largest extension torque (3: ankle, knee, hip) both legs' muscles can give, N m."""
+    """Bounds ``(lo, hi)`` (3 each: ankle, knee, hip) of the extension torque both legs'
+    muscles can give, N m: ``hi`` the extensors' largest, ``lo`` minus the flexors' largest
+    (:func:`jumplab.hill.flexor_capacity`; 0 when :data:`FLEXORS` is False)."""
     hill = chain.character.hill
     flex = chain.flexion(g)[_TO_HILL]
     omega = -chain.flexion(gd)[_TO_HILL]
     tq = np.maximum(hill.torque(flex, omega, 1.0), 0.0)
-    return tq[:3][::-1] + tq[3:][::-1]
+    hi = tq[:3][::-1] + tq[3:][::-1]
+    if not FLEXORS:
+        return np.zeros(3), hi
+    fl = np.maximum(flexor_capacity(hill, flex, omega), 0.0)
+    return -(fl[:3][::-1] + fl[3:][::-1]), hi
 
 
 def _wanted(chain, g, gd, target, mu):
@@ -139,6 +148,27 @@ def _wanted(chain, g, gd, target, mu):
     acc[_FREE] = np.linalg.solve(task, np.append(a_com - bc, a_psi))
     q_free = (d["M"][0] @ acc - d["f"][0])[_FREE]
     return np.linalg.solve(-FLEX_ROWS[:, _FREE].T, q_free)
+
+
+def capture(chain, g, gd) -> dict:
+    """Where the CoM stands against the feet: ``behind`` (m the CoM is behind the heels),
+    ``speed`` (its forward speed, m/s) and ``point`` (its capture point ``c_z + v_z / w0``,
+    ``w0 = sqrt(g / h)``, m ahead of the heels; a point mass on a fixed height stops over
+    it), with the chain at ``g``, ``gd`` (5,) and its feet flat."""
+    c, vc, _, _ = com_state(chain, g, gd)
+    w0 = np.sqrt(-chain.gravity[1] / max(c[0] - chain.toe[0], 0.1))
+    heel = chain.heel[1]
+    return {"behind": heel - c[1], "speed": vc[1], "point": c[1] + vc[1] / w0 - heel}
+
+
+def _why_not(chain, g, gd) -> str:
+    """The numbers that say whether the feet can hold the body (:func:`capture`)."""
+    cp = capture(chain, g, gd)
+    return (
+        f"after the impact the CoM was {cp['behind']:.3f} m behind the heels moving "
+        f"{cp['speed']:.2f} m/s forward, its capture point {cp['point']:+.3f} m from the heels "
+        f"(foot {chain.toe[1] - chain.heel[1]:.3f} m)"
+    )
 
 
 def _horizontal(chain, c, vc, a_y, mid, mu):
@@ -165,27 +195,29 @@ def _ground_map(chain, g, gd):
     return y[0], (y[1:] - y[0]).T
 
 
-def _limits(chain, f0, a, cap, mu):
+def _limits(chain, f0, a, lo, hi, mu):
     """Constraints ``G tau <= h`` (10 rows): the bounds, friction and the CoP margins."""
     c = FRICTION_USE * mu
     foot = chain.toe[1] - chain.heel[1]
     # rows of (F_y, F_z, M): F_z <= c F_y, -F_z <= c F_y, CoP (toe - M / F_y) inside
     w = np.array([[-c, 1, 0], [-c, -1, 0], [COP_MARGIN, 0, -1], [-(foot - COP_MARGIN), 0, 1]])
     big = np.vstack([np.eye(3), -np.eye(3), w @ a])
-    h = np.concatenate([cap, np.zeros(3), -(w @ f0)])
+    h = np.concatenate([hi, -lo, -(w @ f0)])
     return big, h
 
 
-def allocate(chain, g, gd, want, cap, mu):
-    """Extension torques (3) nearest ``want`` with ``0 <= tau <= cap`` whose ground force
-    stays inside :data:`FRICTION_USE` of the friction cone and whose centre of pressure
-    stays :data:`COP_MARGIN` inside the feet; the clipped ``want`` if none can.
+def allocate(chain, g, gd, want, bounds, mu):
+    """Extension torques (3) nearest ``want`` with ``lo <= tau <= hi`` (``bounds``, from
+    :func:`_capacity`: flexors below 0, extensors above) whose ground force stays inside
+    :data:`FRICTION_USE` of the friction cone and whose centre of pressure stays
+    :data:`COP_MARGIN` inside the feet; the clipped ``want`` if none can.
 
     The least-squares programme is convex, so its optimum is the nearest feasible point of
     the candidates of all active sets of at most three constraints (batched solves).
     """
-    clipped = np.clip(want, 0.0, cap)
-    big, h = _limits(chain, *_ground_map(chain, g, gd), cap, mu)
+    lo, hi = bounds
+    clipped = np.clip(want, lo, hi)
+    big, h = _limits(chain, *_ground_map(chain, g, gd), lo, hi, mu)
     tol = 1e-9 * (1.0 + np.abs(h))
     if np.all(big @ clipped <= h + tol):
         return clipped
@@ -205,7 +237,9 @@ def allocate(chain, g, gd, want, cap, mu):
             i = int(np.argmin(e))
             if e[i] < err:
                 best, err = tau[feas][i], e[i]
-    return clipped if best is None else np.clip(best, 0.0, cap)  # bounds met to rounding
+    if best is None:  # no torques hold the limits: the extensors' share, judged as it comes
+        return np.clip(want, 0.0, hi)
+    return np.clip(best, lo, hi)  # bounds met to rounding
 
 
 def _rk4(chain, g, gd, tau, h):
@@ -299,7 +333,7 @@ def land(chain, g, gd, v_toe, dt=1e-3, t_max=1.5, mu=0.8, pelvis=None):
         need = abs(pz) / py if py > 0 else np.inf
         why = (
             f"the touch-down impulse (y, z) = ({py:.1f}, {pz:.1f}) N s needs friction "
-            f"{need:.2f} > {mu:g} (or pulls): the feet slip as they land"
+            f"{need:.2f} > {mu:g} (or pulls): the feet slip as they land; {_why_not(chain, g, gd)}"
         )
         return {"frames": frames, "impact": hit, "status": "failed", "reason": why}
     status, reason = "failed", f"not at rest within {t_max:g} s of touch-down"
@@ -318,4 +352,6 @@ def land(chain, g, gd, v_toe, dt=1e-3, t_max=1.5, mu=0.8, pelvis=None):
         g1, gd = _rk4(chain, g, gd, tau, dt)
         work -= float(tau @ (chain.flexion(g1) - chain.flexion(g)))
         g = g1
+    if status != "landed":
+        reason = f"{reason}; {_why_not(chain, frames[0]['g'], frames[0]['gd'])}"
     return {"frames": frames, "impact": hit, "status": status, "reason": reason}
