@@ -62,6 +62,13 @@ Table 3 in RBDL's muscle addon (``Millard2016TorqueMuscle.cc``,
 ``Anderson2007Table3Mean``), where they are used the same way. :data:`ANDERSON_2007`
 holds them.
 
+**Flexors.** The same table's flexion rows (:data:`ANDERSON_2007_FLEXION`: hip flexion
+C1 = 0.113, knee flexion 0.087, ankle dorsiflexion 0.033 for young men, i.e. 142, 109 and
+41 N m for the 73 kg man) give the flexors' largest torque, :func:`flexor_capacity`
+(tendon rigid, full activation, Hill's hyperbola through their C5). The push does not use
+them (a jump's push is the extensors'); the landing does (:mod:`jumplab.dynamics.
+adult_landing`).
+
 Conventions: ``phi`` is the joint's *flexion* in rad (0 standing straight; for the
 ankle, dorsiflexion); ``omega`` is the *extension* velocity in rad/s (``-dphi/dt``,
 positive while the muscle shortens); torques are extension torques in N m; power

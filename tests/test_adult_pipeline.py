@@ -89,18 +89,6 @@ def test_the_one_metre_jump_lands_on_target_and_stands(jump, ch):
     assert np.all(an.grf[an.stage == "landing", 1] > 0)
 
 
-def test_a_target_the_feet_reach_but_no_landing_holds_says_so_with_numbers(ch):
-    # 1.3 m: with the legs brought further forward in the air (hip flexion 30, 45 deg) the
-    # full-effort feet touch down beyond 1.3 m, but no try that lands is within 1 cm: the
-    # feet ahead of the CoM, the extensors alone cannot bring it over them (it falls back)
-    res = jl.simulate(ch, jl.JumpSpec(target=(0, 0, 1.3), physics="dynamic"))
-    plan = res.diagnostics["plan"]
-    assert plan["reach"] > 1.3
-    assert res.status in ("failed", "fell", "infeasible")
-    assert "touch-down reach by in-air hip flexion" in res.reason
-    assert "15 deg: 1.196 m" in res.reason  # the default in-air pose falls short
-
-
 def test_turning_a_trunk_that_arrives_leaning_back_forward_does_not_land(jump, ch):
     # the push leaves with backward angular momentum, so the trunk arrives pitched back;
     # asking the landing to bring the pelvis forward to LAND_PELVIS needs more horizontal
@@ -228,10 +216,10 @@ def test_a_drop_landing_comes_to_rest_with_its_energy_counted(chain):
     assert force[:, 0].min() > 0 and force[:, 0].max() > weight  # it braked the fall
     assert np.all((cop >= chain.heel[1]) & (cop <= chain.toe[1]))
     assert np.linalg.norm(fr[-1]["vcom"]) < adult_landing.REST_SPEED
-    # the extensors never pull and never exceed what they can give
+    # the torques never exceed what the extensors (> 0) and flexors (< 0) can give
     for f in fr:
-        assert np.all(f["tau"] >= 0)
-        assert np.all(f["tau"] <= adult_landing._capacity(chain, f["g"], f["gd"]) + 1e-9)
+        lo, hi = adult_landing._capacity(chain, f["g"], f["gd"])
+        assert np.all(f["tau"] >= lo - 1e-9) and np.all(f["tau"] <= hi + 1e-9)
 
 
 def test_plan_steps_the_effort_onto_the_target(chain, monkeypatch):
@@ -293,7 +281,7 @@ def test_landing_torques_stay_inside_the_friction_cone_when_they_can(chain):
     # the feet backward beyond the controller's share of the cone (0.7 x 0.8 = 0.56)
     g = np.radians([0.0, -14.6, -44.6, -19.6, 97.7])
     gd = np.zeros(5)
-    cap = adult_landing._capacity(chain, g, gd)
+    lo, cap = bounds = adult_landing._capacity(chain, g, gd)
 
     def ground(tau):
         d = chain.forward(g[None], gd[None], np.zeros(1), tau[None], np.zeros(1, bool))
@@ -303,12 +291,12 @@ def test_landing_torques_stay_inside_the_friction_cone_when_they_can(chain):
     want = np.array([0.0, cap[1], 0.0])
     (fy, fz), _ = ground(want)
     assert abs(fz) / fy > adult_landing.FRICTION_USE * 0.8  # what clipping alone would do
-    tau = adult_landing.allocate(chain, g, gd, want, cap, 0.8)
+    tau = adult_landing.allocate(chain, g, gd, want, bounds, 0.8)
     (fy, fz), cop = ground(tau)
     assert abs(fz) <= adult_landing.FRICTION_USE * 0.8 * fy * (1 + 1e-6)
     assert chain.heel[1] + adult_landing.COP_MARGIN - 1e-9 <= cop
     assert cop <= chain.toe[1] - adult_landing.COP_MARGIN + 1e-9
-    assert np.all(tau >= 0) and np.all(tau <= cap)
+    assert np.all(tau >= lo) and np.all(tau <= cap)
     # torques that already keep the limits are taken as asked
     easy = np.array([50.0, 100.0, 100.0])
-    assert np.array_equal(adult_landing.allocate(chain, g, gd, easy, cap, 0.8), easy)
+    assert np.array_equal(adult_landing.allocate(chain, g, gd, easy, bounds, 0.8), easy)

@@ -10,19 +10,26 @@ The simplest honest landing of the adult's chain (:class:`~.adult_body.AdultChai
    ``dissipated``; the ground's impulse is what the momenta imply and must push up
    inside the friction cone.
 2. **braked crouch.** Feet flat, the chain moves by its own dynamics
-   (:meth:`~.adult_body.AdultChain.forward`) under the extensors' torques. The torques
+   (:meth:`~.adult_body.AdultChain.forward`) under the muscles' torques. The torques
    are those a computed-torque controller asks for (the CoM down to a crouch, critically
    damped, :data:`GAINS`; forward as a centre of pressure at the capture point needs,
    kept inside the feet; the pelvis held at the pitch it arrived with, or brought to
    ``pelvis``),
-   kept to what the muscles can give, ``0 <= tau <= T0 f_a f_v`` at full activation
-   (:meth:`jumplab.hill.HillMuscles.torque`, both legs), held over each step. The ground
+   kept to what the muscles can give at full activation, both legs: up to the extensors'
+   ``T0 f_a f_v`` (:meth:`jumplab.hill.HillMuscles.torque`) and down to minus the
+   flexors' (hip flexors, hamstrings, dorsiflexors: Anderson et al.'s 2007 flexion rows,
+   :func:`jumplab.hill.flexor_capacity`), held over each step. In a landing the joints
+   flex, so the flexors shorten and give little (at touch-down of the 1.2 m jump 9, 37
+   and 80 N m at ankle, knee and hip, where the controller asked for 958 N m of
+   dorsiflexion): they cannot rescue a touch-down whose capture point lies behind the
+   heels (:func:`capture`, quoted in the reason of a landing that does not hold). The ground
    force and its moment are affine in the torques, so of the torques the muscles can give
    the controller takes those nearest to what it asks whose ground force stays inside
    :data:`FRICTION_USE` of the friction cone and whose centre of pressure stays
    :data:`COP_MARGIN` inside the feet (:func:`allocate`: a three-variable quadratic
    programme solved exactly over its active sets); when no torques can, the nearest
-   clipped ones, and the step is judged as it comes. (Clipping alone, the controller's
+   clipped extension torques (no flexion: pulling the feet up is what fails), and the step
+   is judged as it comes. (Clipping alone, the controller's
    ankle and hip asks for flexion below 0 and the knee's extension alone drives the feet
    backward: a touch-down 0.34 m ahead of the CoM slipped at ``|F_z| / F_y = 1.11``.)
    Their work ``-tau . (change of flexion)`` is exact for a held torque and negative
@@ -31,7 +38,8 @@ The simplest honest landing of the adult's chain (:class:`~.adult_body.AdultChai
 Every step is judged as the push is: the ground must push (``F_y > 0``, else the feet
 leave it), the centre of pressure stays between heels and toes (else ``"fell"``, forward
 or backward), friction inside ``mu``, every joint in its range. The landing ends
-``"landed"`` when the body has come to rest (CoM slower than :data:`REST_SPEED`).
+``"landed"`` when the body has come to rest standing (:func:`_at_rest`: CoM slower than
+:data:`REST_SPEED`, the ground carrying its weight, the CoM above the feet).
 """
 
 from __future__ import annotations
@@ -58,6 +66,8 @@ LAND_PELVIS = 0.3
 LAND_CROUCH = 0.85
 #: The landing is over when the CoM moves slower than this, m/s (and the joints rest).
 REST_SPEED = 0.05
+#: ... and the ground carries the body's weight within this fraction of it.
+REST_FORCE = 0.1
 #: The centre of pressure aimed at: beyond the capture point by this fraction of the CoM's
 #: offset from the feet's middle (brings the CoM back over the feet), and this far, m,
 #: inside the heels and toes.
@@ -294,6 +304,19 @@ def _judge(chain, st, g, mu) -> tuple:
     return "", ""
 
 
+def _at_rest(chain, st, gd) -> bool:
+    """Whether a landing frame stands: CoM slower than :data:`REST_SPEED`, the joints slower
+    than 4 of it (rad/s), the ground carrying the weight within :data:`REST_FORCE` (not the
+    bottom of a squat, where the CoM stops for an instant) and the CoM above the feet."""
+    weight = chain.mass * -chain.gravity[1]
+    return bool(
+        np.linalg.norm(st["vcom"]) < REST_SPEED
+        and np.abs(gd).max() < 4 * REST_SPEED
+        and abs(st["force"][0] - weight) < REST_FORCE * weight
+        and chain.heel[1] <= st["com"][1] <= chain.toe[1]
+    )
+
+
 def land(chain, g, gd, v_toe, dt=1e-3, t_max=1.5, mu=0.8, pelvis=None):
     """Land the adult from its touch-down state (module docstring).
 
@@ -346,7 +369,7 @@ def land(chain, g, gd, v_toe, dt=1e-3, t_max=1.5, mu=0.8, pelvis=None):
         if end[0]:
             status, reason = end
             break
-        if np.linalg.norm(st["vcom"]) < REST_SPEED and np.abs(gd).max() < 4 * REST_SPEED:
+        if _at_rest(chain, st, gd):
             status, reason = "landed", f"at rest {i * dt:.3f} s after touch-down"
             break
         g1, gd = _rk4(chain, g, gd, tau, dt)

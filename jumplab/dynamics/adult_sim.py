@@ -41,7 +41,7 @@ __all__ = [
     "takeoff_and_flight",
     "landing",
 ]
-__all__ += ["plan", "plan_at", "attempt", "landing_distance", "LANDING_HIPS"]
+__all__ += ["plan", "plan_at", "attempt", "landing_distance", "LANDING_HIPS", "FAR_HIPS"]
 
 #: The longest onset pushes :func:`~.adult_onsets.search_onsets` found for the 73 kg adult
 #: (``k = 2000``, passive end stops; layout :data:`~.adult_onsets.ONSET_PARAMS`: start pose
@@ -51,6 +51,14 @@ STORED = {
     "arms": [24.0899, 65.8699, 94.9026, 0.123371, 0.319126, 0.316041, 0.0642439, 0.531903]
     + [0.356862, 1.70561, 0.134489, 0.308384],
     "held": [22.798, 59.013, 82.837, 0.15125, 0.3775, 0.31186, 0.080859, 0.73926],
+    # two thirds of the way from "arms" to STORED_ESTIMATE["arms"], onset by onset (ours,
+    # chosen by measuring whole jumps): faster and flatter than "arms" (2.21 m/s at 52.5
+    # deg) and leaving with less backward turn (-4.4 kg m^2/s), so with the hips flexed 70
+    # deg in the air (FAR_HIPS) the feet touch down 1.226 m ahead, the heels 0.07 m ahead
+    # of the CoM, and the landing stands ("arms" reaches 1.34 m with 30 deg, its heels
+    # 0.33 m ahead of a CoM turning back: it slips)
+    "far": [24.711528, 65.47104, 94.658359, 0.141247, 0.352673, 0.353042, 0.069811, 0.651499]
+    + [0.353447, 1.809949, 0.130268, 0.299039],
 }
 #: The older pushes of :func:`~.adult_jump.search` (layout :data:`~.adult_jump.PARAMS`),
 #: kept for comparison: they leave turning backward harder (-25.7 kg m^2/s with the arms).
@@ -91,6 +99,10 @@ MIN_EFFORT = 0.3
 #: In-air hip flexions :func:`plan` tries, in order, rad: the thesis's default
 #: (:data:`~.adult_flight.LAND_HIP`) first, then the legs further forward.
 LANDING_HIPS = tuple(np.radians([15.0, 30.0, 45.0]))
+#: In-air hip flexions :func:`plan` tries with :data:`STORED` ``["far"]`` after those of
+#: the first push, rad: that push turns back less, so its legs need more hip flexion to
+#: come forward (at 90 deg, 1.41 m, its landing flexes the hip past its 120 deg range).
+FAR_HIPS = tuple(np.radians([60.0, 70.0, 80.0]))
 
 
 @dataclass
@@ -288,32 +300,40 @@ def attempt(chain, params, effort=1.0, ground=0.0, mu=0.8, hip=None, cache=None)
     return dict(out, status=landed.status, reason=landed.reason)
 
 
-def plan(chain, distance, params, tol=0.01, ground=0.0, mu=0.8, hips=None) -> dict:
-    """The in-air hip flexion and the effort whose whole jump lands ``distance`` m ahead.
+def plan(chain, distance, params, tol=0.01, ground=0.0, mu=0.8, hips=None, far=None) -> dict:
+    """The push, in-air hip flexion and effort whose whole jump lands ``distance`` m ahead.
 
     The legs come further forward in the air with more hip flexion, so the feet touch down
     further ahead (thesis 3.6.3: the in-air stage brings the legs forward for the
     landing); the landing is harder the further they are ahead of the CoM. The hip
-    flexions ``hips`` (rad, default :data:`LANDING_HIPS`) are tried in order
-    (:func:`plan_at`, the pushes shared): the first whose jump is ``"planned"`` is the
-    answer. Otherwise, when no hip flexion reaches the target, ``"infeasible"`` with the
-    farthest touch-down (``reach``) and every hip flexion's; else the nearest landed try.
+    flexions ``hips`` (rad, default :data:`LANDING_HIPS`) of push ``params`` are tried in
+    order (:func:`plan_at`, the pushes shared), then those of ``far`` (``(params, hips)``;
+    default :data:`STORED` ``["far"]`` with :data:`FAR_HIPS`; ``()`` for none): the first
+    whose jump is ``"planned"`` is the answer. Otherwise, when no try reaches the target,
+    ``"infeasible"`` with the farthest touch-down (``reach``) and every hip flexion's;
+    else the nearest landed try.
     """
-    hips = LANDING_HIPS if hips is None else hips
-    cache, outs = {}, []
-    for hip in hips:
-        out = plan_at(chain, distance, params, tol, ground, mu, hip, cache)
-        if out["status"] == "planned":
-            return dict(out, reach=max([out["reach"], *(o["reach"] for o in outs)]))
-        outs.append(out)
-    return _unplanned(outs, hips, distance)
+    runs = [("", params, LANDING_HIPS if hips is None else hips)]
+    far = (STORED["far"], FAR_HIPS) if far is None else far
+    if len(far):
+        runs.append(("far push ", *far))
+    outs, names = [], []
+    for name, p, hs in runs:
+        cache = {}
+        for hip in hs:
+            out = plan_at(chain, distance, p, tol, ground, mu, hip, cache)
+            if out["status"] == "planned":
+                return dict(out, reach=max([out["reach"], *(o["reach"] for o in outs)]))
+            outs.append(out)
+            names.append(f"{name}{np.degrees(hip):.0f} deg")
+    return _unplanned(outs, names, distance)
 
 
-def _unplanned(outs, hips, distance):
+def _unplanned(outs, names, distance):
     """:func:`plan`'s answer when no hip flexion planned the jump."""
     reaches = np.array([o["reach"] for o in outs], float)
     reach = float(np.nanmax(reaches)) if np.isfinite(reaches).any() else np.nan
-    each = ", ".join(f"{np.degrees(h):.0f} deg: {o['reach']:.3f} m" for h, o in zip(hips, outs))
+    each = ", ".join(f"{n}: {o['reach']:.3f} m" for n, o in zip(names, outs))
     live = [o for o in outs if o["status"] != "infeasible"]
     if not live:
         far = outs[int(np.argmax(np.nan_to_num(reaches, nan=-np.inf)))]

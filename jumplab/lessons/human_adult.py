@@ -180,15 +180,21 @@ def longest_table() -> pd.DataFrame:
 
 @lru_cache(maxsize=1)
 def reach_map() -> pd.DataFrame:
-    """Which forward distances the adult's stored push lands: one whole jump
+    """Which forward distances the adult's stored pushes land: one whole jump
     (:func:`jumplab.dynamics.adult_sim.attempt`) per effort of :data:`MAP_EFFORTS` and
-    in-air hip flexion of :data:`~jumplab.dynamics.adult_sim.LANDING_HIPS` (a fixed grid,
-    the pushes shared): where the feet touch down, m, and how the landing ends."""
-    c, cache, rows = chain(), {}, []
-    for effort in MAP_EFFORTS:
-        for hip in adult_sim.LANDING_HIPS:
-            a = adult_sim.attempt(c, adult_sim.STORED["arms"], effort, hip=hip, cache=cache)
-            why = a["reason"].split(":")[0] if a["status"] != "landed" else ""
-            rows.append((effort, round(float(np.degrees(hip))), a["distance"], a["status"], why))
-    cols = ["effort", "in-air hip flexion (deg)", "touch-down (m)", "landing", "why"]
+    in-air hip flexion, for the arm-swing push with
+    :data:`~jumplab.dynamics.adult_sim.LANDING_HIPS` and the far push with
+    :data:`~jumplab.dynamics.adult_sim.FAR_HIPS` (a fixed grid, the pushes shared): where
+    the feet touch down, m, and how the landing ends."""
+    c, rows = chain(), []
+    runs = (("arms", adult_sim.LANDING_HIPS), ("far", adult_sim.FAR_HIPS))
+    for name, hips in runs:
+        cache = {}
+        for effort in MAP_EFFORTS:
+            for hip in hips:
+                a = adult_sim.attempt(c, adult_sim.STORED[name], effort, hip=hip, cache=cache)
+                why = a["reason"].split(":")[0] if a["status"] != "landed" else ""
+                deg = round(float(np.degrees(hip)))
+                rows.append((name, effort, deg, a["distance"], a["status"], why))
+    cols = ["push", "effort", "in-air hip flexion (deg)", "touch-down (m)", "landing", "why"]
     return pd.DataFrame(rows, columns=cols)
