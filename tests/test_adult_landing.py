@@ -118,12 +118,24 @@ def test_the_far_push_lands_farther_and_stands(farther, ch):
 def test_one_point_three_metres_says_why_not_with_numbers(ch):
     # the far push's feet reach 1.32 m, but with the heels more than about 0.09 m ahead of
     # the CoM at touch-down the CoM stops behind the heels at the bottom of the squat and
-    # the adult falls back: the reason gives the capture point and every try
+    # the adult falls back: the nearest landing that stands is short by more than 1 cm,
+    # and the reason gives it and every try
     res = jl.simulate(ch, jl.JumpSpec(target=(0, 0, 1.3), physics="dynamic"))
-    assert res.status in ("failed", "fell"), res.reason
-    assert res.diagnostics["plan"]["reach"] > 1.3
-    assert "capture point" in res.reason and "behind the heels" in res.reason
+    assert res.status == "failed", res.reason
+    plan = res.diagnostics["plan"]
+    assert plan["reach"] > 1.3 and 1.2 < plan["distance"] < 1.29
+    assert "Landed and stood" in res.reason and "cm from the target" in res.reason
+    assert "tries: effort" in res.reason and ", failed" in res.reason
     assert "15 deg: 1.196 m" in res.reason and "far push 80 deg: 1.317 m" in res.reason
+
+
+def test_a_far_landing_that_does_not_stand_quotes_its_capture_point(chain):
+    # the far push at full effort with the hips flexed 80 deg: feet 1.317 m ahead; the CoM
+    # stops behind the heels and the adult falls back (or slips)
+    a = adult_sim.attempt(chain, adult_sim.STORED["far"], 1.0, hip=np.radians(80.0))
+    assert a["distance"] == pytest.approx(1.317, abs=1e-3)
+    assert a["status"] in ("failed", "fell")
+    assert "capture point" in a["reason"] and "m behind the heels moving" in a["reason"]
 
 
 def test_one_point_six_metres_says_why_not_with_numbers(ch):

@@ -87,8 +87,8 @@ fields(
 # extensor, the hip's offset, arm swing) whose full stimulation is scaled by one effort,
 # found by secant steps so that the feet land on the target; its flight from the state
 # the push reached (the CoM's parabola, the angular momentum about the CoM kept); and a
-# landing (flat feet, the extensors braking the crouch, the trunk held at the pitch it
-# arrives with). The status and reason are what the model produced:
+# landing (flat feet, the extensors braking the crouch and the flexors steadying it, the
+# trunk held at the pitch it arrives with). The status and reason are what the model produced:
 
 # %%
 res = ha.jump()
@@ -172,10 +172,15 @@ table(
 # landing (thesis 3.6.3); the further the hips flex, the further ahead the feet touch
 # down. The planner tries the in-air hip flexions `adult_sim.LANDING_HIPS` in turn, each
 # with its effort secant. The landing is harder the further ahead the feet land: the
-# landing's torques are chosen inside the friction cone and with the centre of pressure
-# inside the feet (`adult_landing.allocate`), and where no extension torques within the
-# muscles' capacity can do both, the feet slip or the adult tips over its toes. One whole
-# jump per cell of a fixed grid (effort x in-air hip flexion):
+# landing's torques (extensors, and the flexors of Anderson et al. 2007: hip flexors,
+# hamstrings, dorsiflexors) are chosen inside the friction cone and with the centre of
+# pressure inside the feet (`adult_landing.allocate`), and it ends `"landed"` only when
+# the body stands still with its weight over the feet. The arm-swing push leaves turning
+# backward, so when its feet land far ahead the CoM cannot get over them: the feet slip or
+# the body falls back. The planner then tries a second stored push, `"far"` (its onsets
+# two thirds of the way to the longest push's: faster, and turning back less), with the
+# hips flexed further in the air (`adult_sim.FAR_HIPS`). One whole jump per cell of a
+# fixed grid (push x effort x in-air hip flexion):
 
 # %%
 rmap = ha.reach_map()
@@ -424,7 +429,10 @@ fig.tight_layout()
 #   jump's. The pushes that bring the feet forward leave turning backward (no hip flexor
 #   brakes the trunk's back swing); the longest with the arms leaves turning forward and
 #   its legs trail.
-#   The legs brought further forward in the air reach beyond 1.3 m, but no landing that
-#   far holds with extensors alone: the feet slip or the centre of pressure leaves the
-#   feet (the reach map). A hip flexor and a landing that steps or pikes are the next
-#   steps (issue 11).
+#   The legs brought further forward in the air reach beyond 1.3 m, but the farthest
+#   landings that stand are the far push's, about 1.2 m (the reach map): beyond, the heels
+#   touch down more than about 0.09 m ahead of the CoM, the CoM stops behind the heels at
+#   the bottom of the squat and the adult falls back (the reason quotes its capture
+#   point). The flexors, shortening while the joints flex, give too little to pull it over
+#   its feet. A push that leaves faster and flatter, and a landing that steps, are the
+#   next steps (issue 11).
