@@ -16,18 +16,18 @@ G = 10.0
 
 @pytest.fixture(scope="module")
 def ch():
-    return jl.adult_character(k=2000.0)
-
-
-@pytest.fixture(scope="module")
-def chain(ch):
-    return adult_sim.chain_of(ch)
+    return jl.adult_character(k=2000.0)  # the stored pushes' springs
 
 
 @pytest.fixture(scope="module")
 def farther(ch):
     """A jump beyond any landing of the stored arm-swing push (it lands up to 1.03 m)."""
     return jl.simulate(ch, jl.JumpSpec(target=(0, 0, 1.2), physics="dynamic"))
+
+
+@pytest.fixture(scope="module")
+def chain(ch):
+    return adult_sim.chain_of(ch)
 
 
 def test_the_flexors_are_anderson_et_al_2007s(ch):
