@@ -157,8 +157,8 @@ def test_the_landing_matches_its_held_torques(dense, checked):
     raw, held = checked["error"][land], checked["held_error"][land]
     # the landing holds its torques over each 1 ms step: the frames see the mean of a
     # step's force and the one before it (module docstring of jumplab.mjcf_adult)
-    assert held.max() < 0.02  # measured 1.65 %
-    assert raw.max() < 0.05  # measured 4.5 %, 10-22 ms after touch-down
+    assert held.max() < 0.02  # measured 1.61 % (1.65 % before the landing had flexors)
+    assert raw.max() < 0.05  # measured 3.7 % (4.5 % before the flexors), soon after touch-down
     late = an.times[land] - an.times[land[0]] > 0.03
     assert raw[late].max() < 0.02
 
