@@ -89,29 +89,31 @@ def test_the_one_metre_jump_lands_on_target_and_stands(jump, ch):
     assert np.all(an.grf[an.stage == "landing", 1] > 0)
 
 
-def test_turning_a_trunk_that_arrives_leaning_back_forward_does_not_land(jump, ch):
+def test_turning_a_trunk_that_arrives_leaning_back_forward_needs_the_hip_flexors(
+    jump, ch, monkeypatch
+):
     # the push leaves with backward angular momentum, so the trunk arrives pitched back;
-    # asking the landing to bring the pelvis forward to LAND_PELVIS needs more horizontal
-    # ground force than the friction cone gives: with the torques kept inside the cone
-    # (allocate) the feet leave the ground instead (why the landing holds the arrival pitch)
+    # bringing the pelvis forward to LAND_PELVIS on the ground takes the hip flexors: with
+    # them the landing gets there and stands, with extensors alone (torques kept inside
+    # the friction cone, allocate) the feet leave the ground (why the landing holds the
+    # arrival pitch by default)
     chain = adult_sim.chain_of(ch)
     _, flight = adult_sim.takeoff_and_flight(
         chain, adult_sim.STORED["arms"], jump.diagnostics["plan"]["effort"]
     )
     td = flight.info["touchdown"]
     assert td["L"] < 0 and td["g"][3] < 0  # backward turn, trunk behind vertical
-    held = adult_landing.land(chain, td["g"], td["gd"], td["offset_rate"], adult_sim.STEP)
-    forced = adult_landing.land(
-        chain,
-        td["g"],
-        td["gd"],
-        td["offset_rate"],
-        adult_sim.STEP,
-        pelvis=adult_landing.LAND_PELVIS,
-    )
+    args = (chain, td["g"], td["gd"], td["offset_rate"], adult_sim.STEP)
+    held = adult_landing.land(*args)
+    forced = adult_landing.land(*args, pelvis=adult_landing.LAND_PELVIS)
     assert held["status"] == "landed", held["reason"]
-    assert forced["status"] != "landed"
-    assert "slipped" in forced["reason"] or "left the ground" in forced["reason"]
+    assert forced["status"] == "landed", forced["reason"]
+    assert forced["frames"][-1]["g"][3] == pytest.approx(adult_landing.LAND_PELVIS, abs=0.02)
+    assert min(f["tau"][2] for f in forced["frames"]) < -50.0  # the hip flexors pulled
+    monkeypatch.setattr(adult_landing, "FLEXORS", False)
+    alone = adult_landing.land(*args, pelvis=adult_landing.LAND_PELVIS)
+    assert alone["status"] != "landed"
+    assert "slipped" in alone["reason"] or "left the ground" in alone["reason"]
 
 
 def test_the_jump_is_the_models_and_its_ledger_balances(jump, ch):
