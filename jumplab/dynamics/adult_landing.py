@@ -58,9 +58,10 @@ __all__ = ["GAINS", "LAND_PELVIS", "REST_SPEED", "FLEXORS", "impact", "land", "a
 GAINS = {"com": 6.0, "pelvis": 10.0}
 #: A forward pelvis pitch a landing may be asked to reach, rad (as in a crouch). By default
 #: the landing holds the pitch the trunk arrives with: turning a trunk that arrives leaning
-#: back (the push leaves with backward angular momentum) forward needs horizontal ground
-#: force the friction cone does not give (the 1 m jump slipped at |F_z|/F_y = 0.84 > 0.8;
-#: with the torques kept inside the cone, :func:`allocate`, its feet leave the ground).
+#: back (the push leaves with backward angular momentum) forward takes the hip flexors
+#: (with them the 1 m jump gets there and stands, 1.2 s after touch-down; with extensors
+#: alone it slipped at |F_z|/F_y = 0.84 > 0.8, and inside the cone its feet leave the
+#: ground).
 LAND_PELVIS = 0.3
 #: The crouch's CoM height as a fraction of the standing CoM height.
 LAND_CROUCH = 0.85

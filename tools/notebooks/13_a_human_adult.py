@@ -290,9 +290,9 @@ def takeoff_spin():
     # The push ends with the hip hyperextended and the trunk leaning back (no hip flexor
     # brakes it), so the body leaves the ground turning backward (L < 0). In the air the
     # legs can only move the body about its CoM: it keeps turning back and touches down
-    # with the trunk behind vertical. It lands only because the landing holds that pitch;
-    # turning the trunk forward on the ground would need more friction than there is.
-    # People take off turning forward and land leaning forward.
+    # with the trunk behind vertical. The landing holds that pitch; turning the trunk
+    # forward on the ground takes the hip flexors (extensors alone would need more
+    # friction than there is). People take off turning forward and land leaning forward.
     return round(float(res.diagnostics["takeoff"]["angular_momentum"]), 2)
     ### END SOLUTION
 
