@@ -66,8 +66,8 @@ def pushes() -> dict:
     """The two stored pushes, recorded: ``{"arms": AdultPush, "held": AdultPush}``."""
     c = chain()
     return {
-        key: push(c, adult_sim.controls_of(row), dt=adult_sim.STEP, record=True)
-        for key, row in adult_sim.STORED.items()
+        key: push(c, adult_sim.controls_of(adult_sim.STORED[key]), dt=adult_sim.STEP, record=True)
+        for key in ("arms", "held")  # the far push is the reach map's (reach_map)
     }
 
 
