@@ -10,19 +10,26 @@ The simplest honest landing of the adult's chain (:class:`~.adult_body.AdultChai
    ``dissipated``; the ground's impulse is what the momenta imply and must push up
    inside the friction cone.
 2. **braked crouch.** Feet flat, the chain moves by its own dynamics
-   (:meth:`~.adult_body.AdultChain.forward`) under the extensors' torques. The torques
+   (:meth:`~.adult_body.AdultChain.forward`) under the muscles' torques. The torques
    are those a computed-torque controller asks for (the CoM down to a crouch, critically
    damped, :data:`GAINS`; forward as a centre of pressure at the capture point needs,
    kept inside the feet; the pelvis held at the pitch it arrived with, or brought to
    ``pelvis``),
-   kept to what the muscles can give, ``0 <= tau <= T0 f_a f_v`` at full activation
-   (:meth:`jumplab.hill.HillMuscles.torque`, both legs), held over each step. The ground
+   kept to what the muscles can give at full activation, both legs: up to the extensors'
+   ``T0 f_a f_v`` (:meth:`jumplab.hill.HillMuscles.torque`) and down to minus the
+   flexors' (hip flexors, hamstrings, dorsiflexors: Anderson et al.'s 2007 flexion rows,
+   :func:`jumplab.hill.flexor_capacity`), held over each step. In a landing the joints
+   flex, so the flexors shorten and give little (at touch-down of the 1.2 m jump 9, 37
+   and 80 N m at ankle, knee and hip, where the controller asked for 958 N m of
+   dorsiflexion): they cannot rescue a touch-down whose capture point lies behind the
+   heels (:func:`capture`, quoted in the reason of a landing that does not hold). The ground
    force and its moment are affine in the torques, so of the torques the muscles can give
    the controller takes those nearest to what it asks whose ground force stays inside
    :data:`FRICTION_USE` of the friction cone and whose centre of pressure stays
    :data:`COP_MARGIN` inside the feet (:func:`allocate`: a three-variable quadratic
    programme solved exactly over its active sets); when no torques can, the nearest
-   clipped ones, and the step is judged as it comes. (Clipping alone, the controller's
+   clipped extension torques (no flexion: pulling the feet up is what fails), and the step
+   is judged as it comes. (Clipping alone, the controller's
    ankle and hip asks for flexion below 0 and the knee's extension alone drives the feet
    backward: a touch-down 0.34 m ahead of the CoM slipped at ``|F_z| / F_y = 1.11``.)
    Their work ``-tau . (change of flexion)`` is exact for a held torque and negative
@@ -31,7 +38,8 @@ The simplest honest landing of the adult's chain (:class:`~.adult_body.AdultChai
 Every step is judged as the push is: the ground must push (``F_y > 0``, else the feet
 leave it), the centre of pressure stays between heels and toes (else ``"fell"``, forward
 or backward), friction inside ``mu``, every joint in its range. The landing ends
-``"landed"`` when the body has come to rest (CoM slower than :data:`REST_SPEED`).
+``"landed"`` when the body has come to rest standing (:func:`_at_rest`: CoM slower than
+:data:`REST_SPEED`, the ground carrying its weight, the CoM above the feet).
 """
 
 from __future__ import annotations
@@ -40,23 +48,27 @@ from itertools import combinations
 
 import numpy as np
 
+from ..hill import flexor_capacity
 from .adult_body import _C, _TO_HILL, FLEX_ROWS
 from .adult_flight import com_state
 
-__all__ = ["GAINS", "LAND_PELVIS", "REST_SPEED", "impact", "land", "allocate"]
+__all__ = ["GAINS", "LAND_PELVIS", "REST_SPEED", "FLEXORS", "impact", "land", "allocate", "capture"]
 
 #: Natural frequency (rad/s) of the CoM's and the pelvis's critically damped approach.
 GAINS = {"com": 6.0, "pelvis": 10.0}
 #: A forward pelvis pitch a landing may be asked to reach, rad (as in a crouch). By default
 #: the landing holds the pitch the trunk arrives with: turning a trunk that arrives leaning
-#: back (the push leaves with backward angular momentum) forward needs horizontal ground
-#: force the friction cone does not give (the 1 m jump slipped at |F_z|/F_y = 0.84 > 0.8;
-#: with the torques kept inside the cone, :func:`allocate`, its feet leave the ground).
+#: back (the push leaves with backward angular momentum) forward takes the hip flexors
+#: (with them the 1 m jump gets there and stands, 1.2 s after touch-down; with extensors
+#: alone it slipped at |F_z|/F_y = 0.84 > 0.8, and inside the cone its feet leave the
+#: ground).
 LAND_PELVIS = 0.3
 #: The crouch's CoM height as a fraction of the standing CoM height.
 LAND_CROUCH = 0.85
 #: The landing is over when the CoM moves slower than this, m/s (and the joints rest).
 REST_SPEED = 0.05
+#: ... and the ground carries the body's weight within this fraction of it.
+REST_FORCE = 0.1
 #: The centre of pressure aimed at: beyond the capture point by this fraction of the CoM's
 #: offset from the feet's middle (brings the CoM back over the feet), and this far, m,
 #: inside the heels and toes.
@@ -64,6 +76,8 @@ CENTRE = 0.5
 COP_MARGIN = 0.03
 #: The controller asks for at most this fraction of the friction the ground has.
 FRICTION_USE = 0.7
+#: Whether the landing has the flexors too (hip flexors, hamstrings, dorsiflexors).
+FLEXORS = True
 _FREE = [1, 2, 3]
 #: Active sets of :func:`allocate`'s ten constraints (six bounds, two friction, two CoP)
 #: by size: a three-variable programme's optimum has at most three active.
@@ -112,12 +126,18 @@ def impact(chain, g, gd, v_toe):
 
 
 def _capacity(chain, g, gd):
-    """Largest extension torque (3: ankle, knee, hip) both legs' muscles can give, N m."""
+    """Bounds ``(lo, hi)`` (3 each: ankle, knee, hip) of the extension torque both legs'
+    muscles can give, N m: ``hi`` the extensors' largest, ``lo`` minus the flexors' largest
+    (:func:`jumplab.hill.flexor_capacity`; 0 when :data:`FLEXORS` is False)."""
     hill = chain.character.hill
     flex = chain.flexion(g)[_TO_HILL]
     omega = -chain.flexion(gd)[_TO_HILL]
     tq = np.maximum(hill.torque(flex, omega, 1.0), 0.0)
-    return tq[:3][::-1] + tq[3:][::-1]
+    hi = tq[:3][::-1] + tq[3:][::-1]
+    if not FLEXORS:
+        return np.zeros(3), hi
+    fl = np.maximum(flexor_capacity(hill, flex, omega), 0.0)
+    return -(fl[:3][::-1] + fl[3:][::-1]), hi
 
 
 def _wanted(chain, g, gd, target, mu):
@@ -139,6 +159,27 @@ def _wanted(chain, g, gd, target, mu):
     acc[_FREE] = np.linalg.solve(task, np.append(a_com - bc, a_psi))
     q_free = (d["M"][0] @ acc - d["f"][0])[_FREE]
     return np.linalg.solve(-FLEX_ROWS[:, _FREE].T, q_free)
+
+
+def capture(chain, g, gd) -> dict:
+    """Where the CoM stands against the feet: ``behind`` (m the CoM is behind the heels),
+    ``speed`` (its forward speed, m/s) and ``point`` (its capture point ``c_z + v_z / w0``,
+    ``w0 = sqrt(g / h)``, m ahead of the heels; a point mass on a fixed height stops over
+    it), with the chain at ``g``, ``gd`` (5,) and its feet flat."""
+    c, vc, _, _ = com_state(chain, g, gd)
+    w0 = np.sqrt(-chain.gravity[1] / max(c[0] - chain.toe[0], 0.1))
+    heel = chain.heel[1]
+    return {"behind": heel - c[1], "speed": vc[1], "point": c[1] + vc[1] / w0 - heel}
+
+
+def _why_not(chain, g, gd) -> str:
+    """The numbers that say whether the feet can hold the body (:func:`capture`)."""
+    cp = capture(chain, g, gd)
+    return (
+        f"after the impact the CoM was {cp['behind']:.3f} m behind the heels moving "
+        f"{cp['speed']:.2f} m/s forward, its capture point {cp['point']:+.3f} m from the heels "
+        f"(foot {chain.toe[1] - chain.heel[1]:.3f} m)"
+    )
 
 
 def _horizontal(chain, c, vc, a_y, mid, mu):
@@ -165,27 +206,29 @@ def _ground_map(chain, g, gd):
     return y[0], (y[1:] - y[0]).T
 
 
-def _limits(chain, f0, a, cap, mu):
+def _limits(chain, f0, a, lo, hi, mu):
     """Constraints ``G tau <= h`` (10 rows): the bounds, friction and the CoP margins."""
     c = FRICTION_USE * mu
     foot = chain.toe[1] - chain.heel[1]
     # rows of (F_y, F_z, M): F_z <= c F_y, -F_z <= c F_y, CoP (toe - M / F_y) inside
     w = np.array([[-c, 1, 0], [-c, -1, 0], [COP_MARGIN, 0, -1], [-(foot - COP_MARGIN), 0, 1]])
     big = np.vstack([np.eye(3), -np.eye(3), w @ a])
-    h = np.concatenate([cap, np.zeros(3), -(w @ f0)])
+    h = np.concatenate([hi, -lo, -(w @ f0)])
     return big, h
 
 
-def allocate(chain, g, gd, want, cap, mu):
-    """Extension torques (3) nearest ``want`` with ``0 <= tau <= cap`` whose ground force
-    stays inside :data:`FRICTION_USE` of the friction cone and whose centre of pressure
-    stays :data:`COP_MARGIN` inside the feet; the clipped ``want`` if none can.
+def allocate(chain, g, gd, want, bounds, mu):
+    """Extension torques (3) nearest ``want`` with ``lo <= tau <= hi`` (``bounds``, from
+    :func:`_capacity`: flexors below 0, extensors above) whose ground force stays inside
+    :data:`FRICTION_USE` of the friction cone and whose centre of pressure stays
+    :data:`COP_MARGIN` inside the feet; the clipped ``want`` if none can.
 
     The least-squares programme is convex, so its optimum is the nearest feasible point of
     the candidates of all active sets of at most three constraints (batched solves).
     """
-    clipped = np.clip(want, 0.0, cap)
-    big, h = _limits(chain, *_ground_map(chain, g, gd), cap, mu)
+    lo, hi = bounds
+    clipped = np.clip(want, lo, hi)
+    big, h = _limits(chain, *_ground_map(chain, g, gd), lo, hi, mu)
     tol = 1e-9 * (1.0 + np.abs(h))
     if np.all(big @ clipped <= h + tol):
         return clipped
@@ -205,7 +248,9 @@ def allocate(chain, g, gd, want, cap, mu):
             i = int(np.argmin(e))
             if e[i] < err:
                 best, err = tau[feas][i], e[i]
-    return clipped if best is None else np.clip(best, 0.0, cap)  # bounds met to rounding
+    if best is None:  # no torques hold the limits: the extensors' share, judged as it comes
+        return np.clip(want, 0.0, hi)
+    return np.clip(best, lo, hi)  # bounds met to rounding
 
 
 def _rk4(chain, g, gd, tau, h):
@@ -260,6 +305,19 @@ def _judge(chain, st, g, mu) -> tuple:
     return "", ""
 
 
+def _at_rest(chain, st, gd) -> bool:
+    """Whether a landing frame stands: CoM slower than :data:`REST_SPEED`, the joints slower
+    than 4 of it (rad/s), the ground carrying the weight within :data:`REST_FORCE` (not the
+    bottom of a squat, where the CoM stops for an instant) and the CoM above the feet."""
+    weight = chain.mass * -chain.gravity[1]
+    return bool(
+        np.linalg.norm(st["vcom"]) < REST_SPEED
+        and np.abs(gd).max() < 4 * REST_SPEED
+        and abs(st["force"][0] - weight) < REST_FORCE * weight
+        and chain.heel[1] <= st["com"][1] <= chain.toe[1]
+    )
+
+
 def land(chain, g, gd, v_toe, dt=1e-3, t_max=1.5, mu=0.8, pelvis=None):
     """Land the adult from its touch-down state (module docstring).
 
@@ -299,7 +357,7 @@ def land(chain, g, gd, v_toe, dt=1e-3, t_max=1.5, mu=0.8, pelvis=None):
         need = abs(pz) / py if py > 0 else np.inf
         why = (
             f"the touch-down impulse (y, z) = ({py:.1f}, {pz:.1f}) N s needs friction "
-            f"{need:.2f} > {mu:g} (or pulls): the feet slip as they land"
+            f"{need:.2f} > {mu:g} (or pulls): the feet slip as they land; {_why_not(chain, g, gd)}"
         )
         return {"frames": frames, "impact": hit, "status": "failed", "reason": why}
     status, reason = "failed", f"not at rest within {t_max:g} s of touch-down"
@@ -312,10 +370,12 @@ def land(chain, g, gd, v_toe, dt=1e-3, t_max=1.5, mu=0.8, pelvis=None):
         if end[0]:
             status, reason = end
             break
-        if np.linalg.norm(st["vcom"]) < REST_SPEED and np.abs(gd).max() < 4 * REST_SPEED:
+        if _at_rest(chain, st, gd):
             status, reason = "landed", f"at rest {i * dt:.3f} s after touch-down"
             break
         g1, gd = _rk4(chain, g, gd, tau, dt)
         work -= float(tau @ (chain.flexion(g1) - chain.flexion(g)))
         g = g1
+    if status != "landed":
+        reason = f"{reason}; {_why_not(chain, frames[0]['g'], frames[0]['gd'])}"
     return {"frames": frames, "impact": hit, "status": status, "reason": reason}
