@@ -325,19 +325,26 @@ class AdultChain:
         f = fk @ _C - self.elastic_gradient(g)
         return {"M": m, "f": f, "yz": yz, "jac": q, "bias": bias}
 
-    def forward(self, g, gd, s_acc, torques, toe):
+    def forward(self, g, gd, s_acc, torques, toe, slide=None):
         """Accelerations ``g''`` (N, 5) under extension torques ``torques`` (N, 3) of both legs.
 
         ``s_acc`` (N,) the prescribed shoulder acceleration, rad/s^2; ``toe`` (N,) bool:
-        on the toes (``phi`` free) or flat (``phi'' = 0``). Returns the :meth:`dynamics`
-        dict with ``acc`` (N, 5), ``held`` (N, 5): the generalized forces the prescribed
-        rows need (``held[:, 0]`` the ground's moment about the toe line while flat,
-        ``held[:, 4]`` the shoulder torque, N m) and ``Q`` (N, 5) the muscles'.
+        on the toes (``phi`` free) or flat (``phi'' = 0``); ``slide`` (N,) optional: 0
+        where the toes are held, ``kappa = mu sign(slip)`` where they slide (:meth:`_slide`).
+        Returns the :meth:`dynamics` dict with ``acc`` (N, 5), ``held`` (N, 5): the
+        generalized forces the prescribed rows need (``held[:, 0]`` the ground's moment
+        about the toe line while flat, ``held[:, 4]`` the shoulder torque, N m), ``Q`` (N,
+        5) the muscles', ``slide_acc`` (N,) the toes' forward acceleration, m/s^2, and
+        ``slide_fy`` (N,) the vertical ground force where they slide, N.
         """
         d = self.dynamics(g, gd)
         q = -np.asarray(torques, dtype=float) @ FLEX_ROWS
         f = d["f"] + q
         m = d["M"]
+        kappa = np.zeros(len(f)) if slide is None else np.asarray(slide, dtype=float)
+        sliding = kappa != 0
+        if sliding.any():
+            m, f, lin = self._slide(d, m, f, kappa)
         acc = np.zeros_like(f)
         acc[:, SHOULDER] = s_acc
         toe = np.asarray(toe, dtype=bool)
@@ -350,17 +357,50 @@ class AdultChain:
             acc[np.ix_(sel, free)] = np.linalg.solve(mf, rhs[..., None])[..., 0]
         d["acc"], d["Q"] = acc, q
         d["held"] = np.einsum("nik,nk->ni", m, acc) - f
+        d["slide_acc"] = d["slide_fy"] = np.zeros(len(f))
+        if sliding.any():
+            b, cy, bz, wy = lin
+            fy = np.einsum("nk,nk->n", cy, acc) + wy
+            z = (-kappa * fy - np.einsum("nk,nk->n", b, acc) - bz) / self.mass
+            d["slide_acc"] = np.where(sliding, z, 0.0)
+            d["slide_fy"] = np.where(sliding, fy, 0.0)
         return d
+
+    def _slide(self, d, m, f, kappa):
+        """The toes sliding forward under Coulomb friction: the chain's equations with the
+        toes' forward position ``z`` eliminated (returns the mass matrix, the forces and the
+        terms of ``z''``; rows with ``kappa = 0`` unchanged).
+
+        With ``x_j = toe + (0, z) + ...`` the rows of ``g`` gain ``b z''`` (``b = sum_j m_j
+        dz_j/dg``, the velocity-product cross terms cancel: ``b`` is the gradient of ``m
+        c_z``), the ``z`` row is ``m z'' + b . g'' + B_z = F_z`` (``B`` the points'
+        velocity-product forces), and the ground gives ``F_z = -kappa F_y`` with ``F_y =
+        c_y . g'' + B_y - m g_y``: the ground's horizontal force on the cone's edge, never
+        more (the rest of what holding the toes would need is not applied)."""
+        jac = self.jacobian(d["jac"])  # (N, U, 2, 5)
+        pm = self.point_masses
+        cy, b = np.einsum("j,njai->nai", pm, jac).transpose(1, 0, 2)
+        bias = np.einsum("j,nja->na", pm, d["bias"])
+        wy = bias[:, 0] - self.mass * self.gravity[1]
+        on = (kappa != 0)[:, None] / self.mass
+        k = kappa[:, None, None]
+        m = m - (on[..., None] * b[:, :, None]) * (b[:, None, :] + k * cy[:, None, :])
+        f = f + on * b * (bias[:, 1] + kappa * wy)[:, None]
+        return m, f, (b, cy, bias[:, 1], wy)
 
     def accelerations(self, d):
         """Joint accelerations (N, J, 2 in yz) of a :meth:`forward` state (the ``gd`` it used
         is in the bias)."""
         return self.velocities(d["jac"], d["acc"]) + d["bias"]
 
-    def ground(self, d, gd):
+    def ground(self, d, gd, toe_rate=None):
         """Ground force (N, 2: y, z) N, its moment about the toe line (N,) N m, the centre of
-        pressure's z (N,) m (NaN where ``F_y <= 0``), CoM (N, 2) and its velocity (N, 2)."""
+        pressure's z (N,) m (NaN where ``F_y <= 0``), CoM (N, 2) and its velocity (N, 2)
+        in the chain's frame (its toes at :attr:`toe`); ``toe_rate`` (N,) m/s the toes'
+        forward speed where they slide (``d["slide_acc"]`` their acceleration)."""
         acc = self.accelerations(d)
+        if "slide_acc" in d:
+            acc[..., 1] += d["slide_acc"][:, None]
         force = np.einsum("nja,j->na", acc - self.gravity[1:], self.point_masses)
         r = d["yz"] - self.toe
         ag = acc - self.gravity[1:]
@@ -371,6 +411,8 @@ class AdultChain:
         fy = force[:, 0]
         cop = np.where(fy > 0, self.toe[1] - moment / np.where(fy > 0, fy, 1.0), np.nan)
         vel = self.velocities(d["jac"], gd)
+        if toe_rate is not None:
+            vel[..., 1] += np.asarray(toe_rate, dtype=float)[:, None]
         com = np.einsum("nja,j->na", d["yz"], self.point_masses) / self.mass
         vcom = np.einsum("nja,j->na", vel, self.point_masses) / self.mass
         out = {"force": force, "moment": moment, "cop_z": cop, "com": com, "vcom": vcom}

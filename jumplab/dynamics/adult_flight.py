@@ -111,15 +111,28 @@ class AdultFlight:
     The joints' take-off rates are braked, then they blend to the landing pose
     (``ankle`` dorsiflexion, ``knee``, ``hip`` flexion, rad; the shoulders stop) by
     ``tuck`` s after take-off; :meth:`rate` gives the feet's angular rate ``phi'`` (the
-    whole body's turn) that keeps the take-off angular momentum.
+    whole body's turn) that keeps the take-off angular momentum. ``toe``: the toes'
+    forward offset, m, and speed, m/s, at take-off where they slid
+    (:attr:`~.adult_result.AdultPush.toe_offset`; default at rest at the chain's toes).
     """
 
     def __init__(
-        self, chain, g0, gd0, ankle=0.0, knee=LAND_KNEE, hip=LAND_HIP, tuck=None, shoulder=None
+        self,
+        chain,
+        g0,
+        gd0,
+        ankle=0.0,
+        knee=LAND_KNEE,
+        hip=LAND_HIP,
+        tuck=None,
+        shoulder=None,
+        toe=(0.0, 0.0),
     ):
         self.chain = chain
         g0, gd0 = np.asarray(g0, float), np.asarray(gd0, float)
         self.c0, self.v0, self.l0, _ = com_state(chain, g0, gd0)
+        # a uniform translation moves the CoM with it and leaves the spin about it alone
+        self.c0, self.v0 = self.c0 + [0.0, toe[0]], self.v0 + [0.0, toe[1]]
         self.grav = float(chain.gravity[1])
         if self.v0[0] <= 0:
             raise JumpError(f"take-off CoM velocity must rise, got v_y = {self.v0[0]:.3f} m/s")
@@ -203,7 +216,7 @@ def fly(chain, g0, gd0, ground=0.0, dt=1e-3, t_max=2.0, **pose):
     Returns ``(frames, status, reason)``: ``frames`` the list of :meth:`AdultFlight.frame`
     dicts every ``dt`` from take-off (t = 0) to the touch-down instant (last frame);
     ``status`` ``"touchdown"`` or ``"failed"``. ``pose``: ``ankle``, ``knee``, ``hip``,
-    ``tuck`` of :class:`AdultFlight`.
+    ``tuck``, ``toe`` of :class:`AdultFlight`.
     """
     fl = AdultFlight(chain, g0, gd0, **pose)
     phi, t = fl.phi0, 0.0

@@ -36,13 +36,13 @@ step by one shortened step) or a knee is straight ("legs extended").
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from ..errors import JumpError
+from ..hill import HillState
 from .adult_body import _TO_HILL, FLEX_ROWS
 from .adult_controls import ArmSwing, Controls, static_start
+from .adult_result import _SCALARS, _VECTORS, AdultPush
 from .push import CONTACT_FLOOR
 
 __all__ = ["ArmSwing", "Controls", "AdultPush", "push", "static_start", "KNEE_STRAIGHT"]
@@ -59,31 +59,35 @@ def _tendon_torques(chain, g, ce):
     return tq, tq[:, :3][:, ::-1] + tq[:, 3:][:, ::-1]
 
 
-def _stage(chain, controls, t, g, gd, ce, toe):
-    """Accelerations and powers at one RK4 stage (the arms set to their prescription)."""
+def _stage(chain, controls, t, g, gd, ce, toe, slide=None):
+    """Accelerations and powers at one RK4 stage (the arms set to their prescription;
+    ``slide`` the sliding toes' ``kappa``, :meth:`AdultChain.forward`)."""
     s, sd, sdd = controls.shoulder(t)
     g = g.copy()
     gd = gd.copy()
     g[:, 4], gd[:, 4] = s, sd
     gd[:, 0] = np.where(toe, gd[:, 0], 0.0)
     _, tq = _tendon_torques(chain, g, ce)
-    d = chain.forward(g, gd, sdd, tq, toe)
+    d = chain.forward(g, gd, sdd, tq, toe, slide)
     d["p_arm"] = d["held"][:, 4] * sd
     d["p_mtu"] = -np.einsum("nj,nj->n", tq, gd @ FLEX_ROWS.T)
     d["g"], d["gd"], d["torques"] = g, gd, tq
     return d
 
 
-def _rk4(chain, controls, t, g, gd, ce, toe, h):
-    """One RK4 step of length ``h`` (N,) s; returns (g, gd, first stage, arm work, MTU work)."""
+def _rk4(chain, controls, t, g, gd, ce, toe, h, slide):
+    """One RK4 step of length ``h`` (N,) s; ``slide`` ``(kappa, z')`` (N,) of the toes.
+    Returns (g, gd, first stage, arm work, MTU work, (the toes' travel, their new rate,
+    the work friction dissipated))."""
     hh = h[:, None]
-    d1 = _stage(chain, controls, t, g, gd, ce, toe)
+    kappa, zd = slide
+    d1 = _stage(chain, controls, t, g, gd, ce, toe, kappa)
     v1, a1 = d1["gd"], d1["acc"]
-    d2 = _stage(chain, controls, t + h / 2, g + hh / 2 * v1, v1 + hh / 2 * a1, ce, toe)
+    d2 = _stage(chain, controls, t + h / 2, g + hh / 2 * v1, v1 + hh / 2 * a1, ce, toe, kappa)
     v2, a2 = d2["gd"], d2["acc"]
-    d3 = _stage(chain, controls, t + h / 2, g + hh / 2 * v2, v1 + hh / 2 * a2, ce, toe)
+    d3 = _stage(chain, controls, t + h / 2, g + hh / 2 * v2, v1 + hh / 2 * a2, ce, toe, kappa)
     v3, a3 = d3["gd"], d3["acc"]
-    d4 = _stage(chain, controls, t + h, g + hh * v3, v1 + hh * a3, ce, toe)
+    d4 = _stage(chain, controls, t + h, g + hh * v3, v1 + hh * a3, ce, toe, kappa)
     v4, a4 = d4["gd"], d4["acc"]
     g_new = g + hh / 6 * (v1 + 2 * v2 + 2 * v3 + v4)
     gd_new = v1 + hh / 6 * (a1 + 2 * a2 + 2 * a3 + a4)
@@ -93,7 +97,20 @@ def _rk4(chain, controls, t, g, gd, ce, toe, h):
     gd_new[:, 0] = np.where(toe, gd_new[:, 0], 0.0)
     ds = (d1, d2, d3, d4)
     w = [h / 6 * sum(c * d[k] for c, d in zip((1, 2, 2, 1), ds)) for k in ("p_arm", "p_mtu")]
-    return g_new, gd_new, d1, w[0], w[1]
+    za = [d["slide_acc"] for d in ds]
+    zv = (zd, zd + h / 2 * za[0], zd + h / 2 * za[1], zd + h * za[2])
+    rk = (1, 2, 2, 1)
+    travel = h / 6 * sum(c * v for c, v in zip(rk, zv))
+    # the ground's horizontal force -kappa F_y at the toes moving at z': power -kappa F_y z'
+    fric = h / 6 * sum(c * kappa * d["slide_fy"] * v for c, d, v in zip(rk, ds, zv))
+    return (
+        g_new,
+        gd_new,
+        d1,
+        w[0],
+        w[1],
+        (travel, zd + h / 6 * sum(c * a for c, a in zip(rk, za)), fric),
+    )
 
 
 def _heel_strike(chain, g, gd, toe):
@@ -126,107 +143,6 @@ def _heel_strike(chain, g, gd, toe):
     return hit, lost, arm
 
 
-@dataclass
-class AdultPush:
-    """Outcome of :func:`push` for N candidates (NaN where a candidate never took off).
-
-    Attributes
-    ----------
-    status : (N,) str
-        ``"ground let go"`` or ``"legs extended"`` (took off); ``"fell"`` (centre of
-        pressure behind the heels), ``"slipped"`` (friction beyond ``mu``), ``"limits"``
-        (a joint outside its range), ``"collapsed"``, ``"timeout"`` or why the start
-        pose cannot be held.
-    time : (N,)
-        Push duration from the release at ``t = 0`` to take-off, s.
-    com, com_velocity, angular_momentum : (N, 3)
-        At take-off: m, m/s, kg m^2/s about the CoM.
-    g, gd : (N, 5)
-        Chain coordinates and rates at take-off (or where the push failed).
-    start_com : (N, 3)
-        CoM of the start pose, m.
-    peak_force : (N,)
-        Largest vertical ground force, N.
-    friction : (N,)
-        Largest ``|F_z| / F_y`` (while ``F_y`` >= :data:`CONTACT_FLOOR` body weights).
-    cop_margin : (N,)
-        Least distance of the centre of pressure ahead of the heels while flat, m.
-    dip : (N,)
-        Depth of the countermovement: start CoM height minus the lowest, m.
-    deepest : (N, 3)
-        Flexions (ankle, knee, hip) at the lowest CoM, rad; ``t_deepest`` (N,) s.
-    reversal : (N, 3)
-        Time of each joint's greatest flexion (where it starts to extend), s.
-    heel_time : (N,)
-        When the heels rose, s (NaN: never).
-    ce_work : (N, 3)
-        Work of the contractile elements, both legs, per joint (ankle, knee, hip), J.
-    arm_work : (N,)
-        Work of the shoulder muscles on the prescribed arms, J.
-    mtu_work : (N,)
-        ``integral tau omega dt`` of the leg muscles (tendon torque times joint
-        extension rate), J.
-    tendon_energy : (N,)
-        Energy left in the tendons at take-off, J.
-    muscle_work : (N,)
-        ``ce_work.sum + arm_work``, J.
-    ledger_error : (N,)
-        Largest drift of the energy ledger over the push / the peak kinetic energy.
-    history : list of dict or None
-        Per step (with ``record``).
-    peak_shoulder : (N,) or None
-        Largest shoulder torque the prescribed arm swing needed, both arms, N m.
-    """
-
-    status: np.ndarray
-    time: np.ndarray
-    com: np.ndarray
-    com_velocity: np.ndarray
-    angular_momentum: np.ndarray
-    g: np.ndarray
-    gd: np.ndarray
-    start_com: np.ndarray
-    peak_force: np.ndarray
-    friction: np.ndarray
-    cop_margin: np.ndarray
-    dip: np.ndarray
-    deepest: np.ndarray
-    t_deepest: np.ndarray
-    reversal: np.ndarray
-    heel_time: np.ndarray
-    ce_work: np.ndarray
-    arm_work: np.ndarray
-    mtu_work: np.ndarray
-    tendon_energy: np.ndarray
-    muscle_work: np.ndarray
-    ledger_error: np.ndarray
-    history: list | None = None
-    peak_shoulder: np.ndarray | None = None
-
-    @property
-    def took_off(self):
-        """(N,) bool."""
-        return np.isin(self.status, ("ground let go", "legs extended"))
-
-    @property
-    def angle(self):
-        """Take-off angle of the CoM velocity above the horizontal, deg (N,)."""
-        v = self.com_velocity
-        return np.degrees(np.arctan2(v[:, 1], v[:, 2]))
-
-    @property
-    def speed(self):
-        """Take-off speed, m/s (N,)."""
-        return np.linalg.norm(self.com_velocity, axis=-1)
-
-
-_SCALARS = ("time", "peak_force", "friction", "cop_margin", "dip", "t_deepest", "heel_time")
-_SCALARS += ("arm_work", "mtu_work", "tendon_energy", "ledger_error", "muscle_work")
-_SCALARS += ("peak_shoulder",)
-_VECTORS = {"com": 3, "com_velocity": 3, "angular_momentum": 3, "start_com": 3}
-_VECTORS.update({"deepest": 3, "reversal": 3, "ce_work": 3, "g": 5, "gd": 5})
-
-
 #: Longest sub-step of the muscles' implicit (first-order) step, s: the contractile
 #: elements relax against their tendons within about a millisecond.
 MUSCLE_SUBSTEP = 5e-4
@@ -234,7 +150,7 @@ MUSCLE_SUBSTEP = 5e-4
 TAKEOFF_ITERATIONS = 3
 #: A CoM sinking below this height (m) has collapsed into the ground.
 COLLAPSE_HEIGHT = 0.4
-_STATE = ("g", "gd", "toe", "w_ce", "w_arm", "w_mtu", "lost")
+_STATE = ("g", "gd", "toe", "w_ce", "w_arm", "w_mtu", "lost", "kappa", "zt", "zd", "w_fric")
 
 
 def _merge(d, sub, mask):
@@ -249,8 +165,8 @@ class _Steps:
     """Mixin of :class:`_Run`: stepping, take-off refinement, writing out."""
 
     def evaluate(self, t):
-        d = _stage(self.chain, self.ctl, t, self.g, self.gd, self.hs.ce, self.toe)
-        return d, self.chain.ground(d, d["gd"])
+        d = _stage(self.chain, self.ctl, t, self.g, self.gd, self.hs.ce, self.toe, self.kappa)
+        return d, self.chain.ground(d, d["gd"], self.zd)
 
     def snapshot(self):
         from ..hill import HillState
@@ -261,8 +177,10 @@ class _Steps:
 
     def apply(self, state, incr, rows=None):
         rows = slice(None) if rows is None else rows
-        (g, gd, hs, toe), (w_ce, w_arm, w_mtu, lost) = state, incr
+        (g, gd, hs, toe, kappa, zt, zd), (w_ce, w_arm, w_mtu, lost, w_fric) = state, incr
         self.g[rows], self.gd[rows], self.toe[rows] = g, gd, toe
+        self.kappa[rows], self.zt[rows], self.zd[rows] = kappa, zt, zd
+        self.w_fric[rows] += w_fric
         self.hs.activation[rows], self.hs.ce[rows] = hs.activation, hs.ce
         self.w_ce[rows] += w_ce
         self.w_arm[rows] += w_arm
@@ -277,10 +195,22 @@ class _Steps:
             getattr(self, k)[go] = prev[k][go]
         self.hs.activation[go], self.hs.ce[go] = prev["hs"].activation[go], prev["hs"].ce[go]
         hs = HillState(self.hs.activation[go], self.hs.ce[go])
-        out = _advance(self.chain, sub, t0, h, self.g[go], self.gd[go], hs, self.toe[go])
+        slide = (self.kappa[go], self.zt[go], self.zd[go])
+        out = _advance(
+            self.chain, sub, t0, h, self.g[go], self.gd[go], hs, self.toe[go], slide, self.mu
+        )
         self.apply(*out, rows=go)
-        ds = _stage(self.chain, sub, t0 + h, self.g[go], self.gd[go], self.hs.ce[go], self.toe[go])
-        return ds, self.chain.ground(ds, ds["gd"])
+        ds = _stage(
+            self.chain,
+            sub,
+            t0 + h,
+            self.g[go],
+            self.gd[go],
+            self.hs.ce[go],
+            self.toe[go],
+            self.kappa[go],
+        )
+        return ds, self.chain.ground(ds, ds["gd"], self.zd[go])
 
     def takeoff(self, go, prev, t0, dt, fy0, d, gr):
         """Redo the last step of the rows ``go`` to the instant ``F_y = 0``: secant
@@ -310,7 +240,7 @@ class _Steps:
         lx = np.einsum("nj,j->n", r[..., 0] * vel[..., 1] - r[..., 1] * vel[..., 0], c.point_masses)
         lx = lx + c.spin(d["gd"][rows])
         z = np.zeros(len(j))
-        o["com"][j] = np.column_stack([z, gr["com"][rows]])
+        o["com"][j] = np.column_stack([z, gr["com"][rows] + np.outer(self.zt[rows], [0, 1])])
         o["com_velocity"][j] = np.column_stack([z, gr["vcom"][rows]])
         o["angular_momentum"][j] = np.column_stack([lx, z, z])
         self._stats_out(done, i, d)
@@ -327,6 +257,8 @@ class _Steps:
         o["ce_work"][i] = w[:, :3][:, ::-1] + w[:, 3:][:, ::-1]
         o["arm_work"][i], o["mtu_work"][i] = self.w_arm[done], self.w_mtu[done]
         o["peak_shoulder"][i] = s["shoulder"][done]
+        o["toe_offset"][i], o["toe_rate"][i] = self.zt[done], self.zd[done]
+        o["slip_time"][i], o["slip_work"][i] = s["slip"][done], self.w_fric[done]
         o["muscle_work"][i] = w.sum(-1) + self.w_arm[done]
         flex = c.flexion(d["g"][done])[:, _TO_HILL]
         from ..hill import HillState
@@ -366,13 +298,14 @@ class _Run(_Steps):
         m = len(i)
         self.toe = np.zeros(m, dtype=bool)
         self.w_ce, self.w_arm, self.w_mtu, self.lost = np.zeros((m, 6)), *np.zeros((3, m))
+        self.kappa, self.zt, self.zd, self.w_fric = np.zeros((4, m))
         com = self._com(self.g)
         self.s = {"start": com, "low": com[:, 0].copy(), "deepest": chain.flexion(self.g)}
         self.s["t_deepest"], self.s["peak"] = np.zeros(m), np.zeros(m)
         self.s["friction"], self.s["margin"] = np.zeros(m), np.full(m, np.inf)
         self.s["maxflex"], self.s["reversal"] = chain.flexion(self.g), np.zeros((m, 3))
         self.s["heel"], self.s["drift"], self.s["ke"] = np.full(m, np.nan), np.zeros(m), np.zeros(m)
-        self.s["shoulder"] = np.zeros(m)
+        self.s["shoulder"], self.s["slip"] = np.zeros(m), np.full(m, np.nan)
         self.e0 = self.energy(self.g, np.zeros(m), self.hs)
         self.history = [] if record else None
 
@@ -389,34 +322,75 @@ class _Run(_Steps):
         return kinetic + c.potential(g) + c.elastic(g) + tendon - work + self.lost
 
 
-def _advance(chain, ctl, t, h, g, gd, hs, toe):
-    """One split step of length ``h`` (N,) s from time ``t``: muscles for ``h / 2``, the
-    skeleton for ``h``, muscles for ``h / 2`` (Strang: second order in ``h``).
+def _pick(rows, new, old):
+    """``new`` where ``rows`` (N,) else ``old``, through tuples of (N, ...) arrays."""
+    if isinstance(new, tuple):
+        return tuple(_pick(rows, a, b) for a, b in zip(new, old))
+    if isinstance(new, HillState):
+        return HillState(*_pick(rows, (new.activation, new.ce), (old.activation, old.ce)))
+    if new is None:
+        return old
+    return np.where(rows.reshape((-1,) + (1,) * (np.ndim(new) - 1)), new, old)
 
-    Returns the new ``(g, gd, hs, toe)`` and the increments ``(ce_work (N, 6), arm work,
-    MTU work, dissipated)``.
+
+def _split(chain, ctl, t, h, g, gd, ce, before, after, a, rows, out):
+    """The rows ``rows`` of :func:`_rk4`'s ``out`` redone in two parts where the contact
+    changes inside the step: ``a h`` under ``before``, the rest under ``after`` (each a
+    ``(toe, (kappa, z'))`` contact; ``z' = None`` in ``after``: the rate the first part
+    reached)."""
+    (toe0, sl0), (toe1, (kappa1, zd1)) = before, after
+    ga, gda, _, wa1, wm1, (z1, zd0, f1) = _rk4(chain, ctl, t, g, gd, ce, toe0, a * h, sl0)
+    rest = np.maximum((1.0 - a) * h, 1e-12)
+    zd1 = zd0 if zd1 is None else zd1  # the toes' rate carried on, or set (stopped)
+    part = _rk4(chain, ctl, t + a * h, ga, gda, ce, toe1, rest, (kappa1, zd1))
+    gb, gdb, _, wa2, wm2, (z2, zd2, f2) = part
+    return _pick(rows, (gb, gdb, None, wa1 + wa2, wm1 + wm2, (z1 + z2, zd2, f1 + f2)), out)
+
+
+def _crossing(c0, c1, rows):
+    """Fraction (N,) of a step where ``c`` (linear in time) crosses zero (1 off ``rows``)."""
+    return np.where(rows, np.clip(c0 / np.where(rows, c0 - c1, 1.0), 0.0, 1.0), 1.0)
+
+
+def _skeleton(chain, ctl, t, h, g, gd, ce, toe, slide, onset=None):
+    """The skeleton's step of ``h`` (N,) s (:func:`_rk4`; ``slide`` the toes' ``(kappa,
+    z')``), split where the contact changes inside it (each crossing linear in time):
+    the centre of pressure may pass the toes (flat until the ground's moment about the toe
+    line crosses zero, on the toes after); ``onset`` ``(rows, a, kappa)``: the held toes
+    of ``rows`` slide from ``a h`` on (:func:`_advance`). Returns (:func:`_rk4`'s output,
+    toe, kappa)."""
+    kappa = slide[0]
+    d = _stage(chain, ctl, t, g, gd, ce, toe, kappa)
+    toe = toe | (d["held"][:, 0] < 0)  # the flat feet would need the ground to pull the heels
+    out = _rk4(chain, ctl, t, g, gd, ce, toe, h, slide)
+    end = _stage(chain, ctl, t + h, out[0], out[1], ce, toe, kappa)
+    late = ~toe & (end["held"][:, 0] < 0)
+    if late.any():
+        a = _crossing(d["held"][:, 0], end["held"][:, 0], late)
+        out = _split(chain, ctl, t, h, g, gd, ce, (toe, slide), (toe | late, slide), a, late, out)
+        toe = toe | late
+    if onset is not None:
+        rows, a, kappa = onset
+        out = _split(chain, ctl, t, h, g, gd, ce, (toe, slide), (toe, (kappa, None)), a, rows, out)
+    return out, toe, kappa
+
+
+def _split_step(chain, ctl, t, h, g, gd, hs, toe, slide, onset=None):
+    """One split step of length ``h`` (N,) s from time ``t``: muscles for ``h / 2``, the
+    skeleton for ``h`` (:func:`_skeleton`), muscles for ``h / 2`` (Strang: second order in
+    ``h``). ``slide``: the toes' ``(kappa, z, z')`` (N,) each.
+
+    Returns the new ``(g, gd, hs, toe, kappa, z, z')``, the increments ``(ce_work (N, 6),
+    arm work, MTU work, dissipated, of it by the sliding toes)`` and the ground force (N,
+    2) N at the new state.
     """
     hill = chain.character.hill
     flex = chain.flexion(g)[:, _TO_HILL]
     hs, mo = hill.step(hs, flex, flex, ctl.excitation(t, t + h / 2), h / 2, MUSCLE_SUBSTEP)
     ce_work = mo["ce_work"]
-    d = _stage(chain, ctl, t, g, gd, hs.ce, toe)
-    toe = toe | (d["held"][:, 0] < 0)  # the flat feet would need the ground to pull the heels
-    g1, gd1, _, w_arm, w_mtu = _rk4(chain, ctl, t, g, gd, hs.ce, toe, h)
-    # the centre of pressure may pass the toes within the step: flat until the ground's
-    # moment about the toe line crosses zero (linear in time), on the toes after
-    end = _stage(chain, ctl, t + h, g1, gd1, hs.ce, toe)
-    late = ~toe & (end["held"][:, 0] < 0)
-    if late.any():
-        m0, m1 = d["held"][:, 0], end["held"][:, 0]
-        a = np.where(late, np.clip(m0 / np.where(late, m0 - m1, 1.0), 0.0, 1.0), 1.0)
-        ga, gda, _, wa1, wm1 = _rk4(chain, ctl, t, g, gd, hs.ce, toe, a * h)
-        toe = toe | late
-        rest = np.maximum((1.0 - a) * h, 1e-12)
-        gb, gdb, _, wa2, wm2 = _rk4(chain, ctl, t + a * h, ga, gda, hs.ce, toe, rest)
-        g1, gd1 = np.where(late[:, None], gb, g1), np.where(late[:, None], gdb, gd1)
-        w_arm, w_mtu = np.where(late, wa1 + wa2, w_arm), np.where(late, wm1 + wm2, w_mtu)
-    g, gd = g1, gd1
+    kappa, z, zd = slide
+    out, toe, kappa = _skeleton(chain, ctl, t, h, g, gd, hs.ce, toe, (kappa, zd), onset)
+    g, gd, _, w_arm, w_mtu, (travel, zd, fric) = out
     hit, lost, arm = _heel_strike(chain, g, gd, toe)
     toe = toe & ~hit
     flex = chain.flexion(g)[:, _TO_HILL]
@@ -424,9 +398,32 @@ def _advance(chain, ctl, t, h, g, gd, hs, toe):
     hs, mo = hill.step(hs, flex, flex, u, h / 2, MUSCLE_SUBSTEP)
     # flat feet whose ground would now have to pull the heels down (the muscles' half
     # step, or a heel that just landed): from this instant the contact is the toe line
-    final = _stage(chain, ctl, t + h, g, gd, hs.ce, toe)
+    final = _stage(chain, ctl, t + h, g, gd, hs.ce, toe, kappa)
     toe = toe | (final["held"][:, 0] < 0)
-    return (g, gd, hs, toe), (ce_work + mo["ce_work"], w_arm + arm, w_mtu, lost)
+    state = (g, gd, hs, toe, kappa, z + travel, zd)
+    incr = (ce_work + mo["ce_work"], w_arm + arm, w_mtu, lost + fric, fric)
+    return state, incr, chain.ground(final, gd, zd)["force"]
+
+
+def _advance(chain, ctl, t, h, g, gd, hs, toe, slide, mu):
+    """:func:`_split_step`; where the held toes come to need more horizontal force than the
+    friction cone gives (``|F_z| > mu F_y`` at the step's end, below
+    :data:`CONTACT_FLOOR`: the push unloads; above it the push has "slipped"), the step is
+    redone with the toes held until ``|F_z| - mu F_y`` (linear in time) crosses zero and
+    sliding after, the ground's force on the cone's edge (``kappa = -mu sign F_z``,
+    :meth:`AdultChain.forward`). Returns the state and the increments."""
+    d = _stage(chain, ctl, t, g, gd, hs.ce, toe, slide[0])
+    f0 = chain.ground(d, gd, slide[2])["force"]
+    state, incr, f1 = _split_step(chain, ctl, t, h, g, gd, hs, toe, slide)
+    sign = np.sign(f1[:, 1])
+    c0, c1 = sign * f0[:, 1] - mu * f0[:, 0], sign * f1[:, 1] - mu * f1[:, 0]
+    weight = chain.mass * -chain.gravity[1]
+    rows = (slide[0] == 0) & (c1 > 0) & (f1[:, 0] < CONTACT_FLOOR * weight)
+    if not rows.any():
+        return state, incr
+    onset = (rows, _crossing(c0, c1, rows), np.where(rows, -mu * sign, slide[0]))
+    again, more, _ = _split_step(chain, ctl, t, h, g, gd, hs, toe, slide, onset)
+    return _pick(rows, again, state), _pick(rows, more, incr)
 
 
 def _status(run, t, d, gr):
@@ -437,7 +434,9 @@ def _status(run, t, d, gr):
     st = np.full(len(fy), "", dtype=object)
     euler, _ = c.euler(d["g"])
     st[~c.skeleton.within_limits(euler, atol=1e-9)] = "limits"
-    st[judged & (np.abs(fz) > run.mu * fy)] = "slipped"
+    # (the sliding toes' force is on the cone's edge: rounding is not a slip)
+    st[judged & (np.abs(fz) > run.mu * fy * (1 + 1e-9))] = "slipped"
+    st[run.kappa * run.zd < 0] = "slipped"  # the toes' slide would reverse: not modelled
     st[judged & ~run.toe & (gr["cop_z"] < c.heel[1])] = "fell"
     st[gr["com"][:, 0] < COLLAPSE_HEIGHT] = "collapsed"
     st[c.flexion(d["g"])[:, 1] <= KNEE_STRAIGHT] = "legs extended"
@@ -463,6 +462,7 @@ def _update(run, t, d, gr, judged, energy):
     s["maxflex"] = np.where(more, flex, s["maxflex"])
     s["reversal"] = np.where(more, t, s["reversal"])
     s["heel"] = np.where(np.isnan(s["heel"]) & run.toe, t, s["heel"])
+    s["slip"] = np.where(np.isnan(s["slip"]) & (run.kappa != 0), t, s["slip"])
     s["ke"] = np.maximum(s["ke"], gr["kinetic"])
     s["shoulder"] = np.maximum(s["shoulder"], np.abs(d["held"][:, 4]))
     s["drift"] = np.maximum(s["drift"], np.abs(energy - run.e0))
@@ -480,6 +480,7 @@ def _record(run, t, d, gr, energy):
     row.update({"dissipated": run.lost.copy(), "ledger": energy.copy(), "flexion": flex})
     row.update({"torques": d["torques"].copy(), "activation": run.hs.activation.copy()})
     row.update({"toe": run.toe.copy(), "shoulder_torque": d["held"][:, 4].copy()})
+    row.update({"toe_offset": run.zt.copy(), "toe_rate": run.zd.copy()})
     row["index"] = run.idx.copy()
     run.history.append(row)
 
@@ -525,9 +526,9 @@ def push(chain, controls, dt=5e-4, t_max=1.5, mu=0.8, record=False) -> AdultPush
         if not len(run.idx):
             break
         prev, fy0 = run.snapshot(), gr["force"][:, 0]
-        run.apply(
-            *_advance(chain, run.ctl, t, np.full(len(run.idx), dt), run.g, run.gd, run.hs, run.toe)
-        )
+        h = np.full(len(run.idx), dt)
+        slide = (run.kappa, run.zt, run.zd)
+        run.apply(*_advance(chain, run.ctl, t, h, run.g, run.gd, run.hs, run.toe, slide, mu))
         t += dt
         d, gr = run.evaluate(t)
         st, judged = _status(run, t, d, gr)

@@ -161,7 +161,7 @@ def _push_rows(chain, res):
         g, gd = h["g"][0], h["gd"][0]
         last = i == len(res.history) - 1
         row = {"t": float(res.time[0]) if last else h["t"], "g": g, "gd": gd}
-        row.update(offset=np.zeros(2), grf=np.array([0.0, *h["force"][0]]))
+        row.update(offset=np.array([0.0, h["toe_offset"][0]]), grf=np.array([0.0, *h["force"][0]]))
         row["L"] = com_state(chain, g, gd)[2]
         row.update(kinetic=h["kinetic"][0], potential=h["potential"][0])
         row.update(elastic=h["springs"][0] + h["tendon"][0], muscle_work=h["muscle_work"][0])
@@ -227,7 +227,8 @@ def takeoff_and_flight(chain, params, effort=1.0, ground=0.0, mu=0.8, hip=None, 
         return _phase("thrust", rows, status="failed", info=info), None
     pushed = _phase("thrust", rows, status="took off", reason=status, info=info)
     hip = LAND_HIP if hip is None else float(hip)
-    frames, fstatus, why = level_landing(chain, res.g[0], res.gd[0], ground, STEP, hip=hip)
+    toe = (float(res.toe_offset[0]), float(res.toe_rate[0]))  # where the toes slid
+    frames, fstatus, why = level_landing(chain, res.g[0], res.gd[0], ground, STEP, hip=hip, toe=toe)
     flight = _phase("air", _flight_rows(chain, frames, rows[-1]["t"], rows[-1]))
     flight.status, flight.reason = fstatus, why
     flight.info.update(touchdown=frames[-1], hip=hip)
