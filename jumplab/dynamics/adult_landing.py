@@ -282,10 +282,11 @@ def land(chain, g, gd, v_toe, dt=1e-3, t_max=1.5, mu=0.8, pelvis=None):
     Returns
     -------
     dict
-        ``frames`` (list of dicts: ``t`` from touch-down, ``g``, ``gd``, ``force``,
-        ``cop_z``, ``com``, ``vcom``, ``L``, ``kinetic``, ``muscle_work`` (cumulative, J),
-        ``tau``), ``impact`` (:func:`impact`), ``status`` (``"landed"``, ``"fell"``,
-        ``"failed"``) and ``reason``.
+        ``frames`` (list of dicts: ``t`` from touch-down, ``g``, ``gd``, ``force`` (at the
+        step's start), ``cop_z``, ``com``, ``vcom``, ``L``, ``kinetic``, ``muscle_work``
+        (cumulative, J), ``tau``, ``force_end`` (N, the ground force at the step's end
+        under the same held torques; both ends are judged), ``impact`` (:func:`impact`),
+        ``status`` (``"landed"``, ``"fell"``, ``"failed"``) and ``reason``.
     """
     g = np.asarray(g, float).copy()  # the feet stay at the angle they arrived at (level)
     hit = impact(chain, g, gd, v_toe)
@@ -317,5 +318,12 @@ def land(chain, g, gd, v_toe, dt=1e-3, t_max=1.5, mu=0.8, pelvis=None):
             break
         g1, gd = _rk4(chain, g, gd, tau, dt)
         work -= float(tau @ (chain.flexion(g1) - chain.flexion(g)))
+        # the torques are held to the step's end: the ground force there is applied too
+        held = _state(chain, g1, gd, tau)
+        st["force_end"] = held["force"]
+        end = _judge(chain, held, g1, mu)
+        if end[0]:
+            status, reason = end[0], f"{end[1]} at the end of a held step"
+            break
         g = g1
     return {"frames": frames, "impact": hit, "status": status, "reason": reason}

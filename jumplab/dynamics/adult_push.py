@@ -148,6 +148,8 @@ def _heel_strike(chain, g, gd, toe):
 MUSCLE_SUBSTEP = 5e-4
 #: Secant iterations that find the take-off instant inside the last step.
 TAKEOFF_ITERATIONS = 3
+#: Secant iterations that find where sliding toes stop inside a step.
+STOP_ITERATIONS = 6
 #: A CoM sinking below this height (m) has collapsed into the ground.
 COLLAPSE_HEIGHT = 0.4
 _STATE = ("g", "gd", "toe", "w_ce", "w_arm", "w_mtu", "lost", "kappa", "zt", "zd", "w_fric")
@@ -372,7 +374,28 @@ def _skeleton(chain, ctl, t, h, g, gd, ce, toe, slide, onset=None):
     if onset is not None:
         rows, a, kappa = onset
         out = _split(chain, ctl, t, h, g, gd, ce, (toe, slide), (toe, (kappa, None)), a, rows, out)
+        return out, toe, kappa
+    stick = (kappa != 0) & (kappa * out[5][1] < 0)
+    if stick.any():  # the slip stops inside the step: the toes are held from there
+        a = _stop(chain, ctl, t, h, g, gd, ce, toe, slide, stick, out[5][1])
+        held = (toe, (np.zeros_like(kappa), np.zeros_like(kappa)))
+        out = _split(chain, ctl, t, h, g, gd, ce, (toe, slide), held, a, stick, out)
+        kappa = np.where(stick, 0.0, kappa)
     return out, toe, kappa
+
+
+def _stop(chain, ctl, t, h, g, gd, ce, toe, slide, rows, zd1):
+    """Fraction (N,) of the step at which the sliding toes of ``rows`` stop (``z' = 0``):
+    secant iterations (:data:`STOP_ITERATIONS`) on the slide's length from the bracket
+    ``z'(0) kappa > 0 > z'(h) kappa``; what is left of ``z'`` there is dropped as the
+    toes are held (the tests bound the ledger)."""
+    a0, f0 = np.zeros(len(h)), slide[1]
+    a1, f1 = np.ones(len(h)), zd1
+    for _ in range(STOP_ITERATIONS):
+        a = np.clip(a1 - f1 * (a1 - a0) / np.where(f1 != f0, f1 - f0, 1.0), 0.0, 1.0)
+        f = _rk4(chain, ctl, t, g, gd, ce, toe, np.maximum(a * h, 1e-12), slide)[5][1]
+        a0, f0, a1, f1 = a1, f1, a, f
+    return np.where(rows, a1, 1.0)
 
 
 def _split_step(chain, ctl, t, h, g, gd, hs, toe, slide, onset=None):
@@ -436,7 +459,6 @@ def _status(run, t, d, gr):
     st[~c.skeleton.within_limits(euler, atol=1e-9)] = "limits"
     # (the sliding toes' force is on the cone's edge: rounding is not a slip)
     st[judged & (np.abs(fz) > run.mu * fy * (1 + 1e-9))] = "slipped"
-    st[run.kappa * run.zd < 0] = "slipped"  # the toes' slide would reverse: not modelled
     st[judged & ~run.toe & (gr["cop_z"] < c.heel[1])] = "fell"
     st[gr["com"][:, 0] < COLLAPSE_HEIGHT] = "collapsed"
     st[c.flexion(d["g"])[:, 1] <= KNEE_STRAIGHT] = "legs extended"

@@ -98,10 +98,21 @@ class Phase:
     """Frames of one part of the jump (F of them), in the chain's frame shifted by ``offset``.
 
     ``times`` (F,) s from the release; ``g``, ``gd`` (F, 5); ``offset`` (F, 2: y, z) m the
-    chain's translation; ``grf`` (F, 3) N; ``angular_momentum`` (F, 3) kg m^2/s about the
-    CoM; ``energy`` dict of (F,) J: ``kinetic``, ``potential``, ``elastic``,
-    ``muscle_work`` (cumulative), ``dissipated`` (cumulative); ``status``, ``reason``;
-    ``info`` what the phase measured (take-off, touch-down, impact).
+    chain's translation; ``angular_momentum`` (F, 3) kg m^2/s about the CoM; ``energy``
+    dict of (F,) J: ``kinetic``, ``potential``, ``elastic``, ``muscle_work``
+    (cumulative), ``dissipated`` (cumulative); ``status``, ``reason``; ``info`` what the
+    phase measured (take-off, touch-down, impact).
+
+    ``grf`` (F, 3) N is the ground force at each frame's instant, where the force the
+    model applies jumps there the mean of its values just before and just after (the
+    ground's impulse over the step centred on the frame, per second, to second order in
+    the step): the landing holds its torques over each step, so its frames take the
+    mean of the force at the end of the step before (:func:`~.adult_landing.land`'s
+    ``force_end``) and at the start of their own; the push's split steps apply its
+    tendons' torques with the contractile elements half a step behind and ahead of the
+    frame, and the ground force, linear in them, at the frame's own state is that mean.
+    Zero in the air (the take-off instant's force is zero: the toes slide on the friction
+    cone's edge as the push unloads, :mod:`.adult_push`).
     """
 
     label: str
@@ -245,6 +256,13 @@ def landing_distance(chain, flight) -> float:
     return float(mid - 0.5 * (chain.toe[1] + chain.heel[1]))
 
 
+def _instant(before, fr):
+    """A landing frame's ground force (y, z), N: the mean of the force just before its
+    instant (the end of the step before, under that step's held torques) and just after
+    (the start of its own step), as every frame's ``grf`` is (:class:`Phase`)."""
+    return fr["force"] if before is None else 0.5 * (before + fr["force"])
+
+
 def landing(chain, flight, mu=0.8, t_max=1.5) -> Phase:
     """Land the flight (:func:`~.adult_landing.land`) as a :class:`Phase` after it."""
     td = flight.info["touchdown"]
@@ -253,10 +271,11 @@ def landing(chain, flight, mu=0.8, t_max=1.5) -> Phase:
     last = {k: v[-1] for k, v in flight.energy.items()}
     tendon = last["elastic"] - chain.elastic(td["g"])
     pe0 = last["potential"] - weight * td["com"][0]
-    rows = []
+    rows, before = [], None
     for fr in out["frames"]:
         row = {"t": flight.times[-1] + fr["t"], "g": fr["g"], "gd": fr["gd"]}
-        row.update(offset=td["offset"], grf=np.array([0.0, *fr["force"]]), L=fr["L"])
+        row.update(offset=td["offset"], grf=np.array([0.0, *_instant(before, fr)]), L=fr["L"])
+        before = fr.get("force_end")
         row.update(kinetic=fr["kinetic"], elastic=chain.elastic(fr["g"]) + tendon)
         row["potential"] = pe0 + weight * (fr["com"][0] + td["offset"][0])
         row["muscle_work"] = last["muscle_work"] + fr["muscle_work"]
