@@ -18,15 +18,18 @@ the velocity jumps between the flight's last frame and the landing's first, so n
 finite-difference stencil may reach across it. The take-off is where the ground force
 reaches zero; the take-off instant is the push's last frame, a fraction of a step after
 the one before it, and the flight's frames follow it on a uniform grid, so that instant
-starts the flight's stretch (its force, zero, is the flight's).
+starts the flight's stretch. Its force is zero in both components: as the push unloads
+the toes slide with the ground's horizontal force on the friction cone's edge
+(:mod:`jumplab.dynamics.adult_push`), so it vanishes with the vertical force.
 
-**The landing's held torques.** The landing controller holds its extension torques for
-each of its 1 ms steps (:func:`jumplab.dynamics.adult_landing.land`); where the muscles
-work at their capacity the ground force jumps by up to 0.09 body weights from the end
-of one step to the start of the next. ``Animation.grf`` is the force at a step's start;
-a centred difference of the frames sees the mean of the two sides, so there MuJoCo's
-root force sits half that jump from ``grf`` (and within 0.1 % of the held-torque model's
-own mean). :func:`check_jump` reports both comparisons.
+**A straight per-frame comparison.** Where the model's ground force jumps at a frame
+(the landing holds its extension torques for each 1 ms step,
+:func:`jumplab.dynamics.adult_landing.land`, so the force jumps by up to 0.09 body
+weights from the end of one step to the start of the next) a centred difference of the
+frames sees the mean of the two sides, and that mean is what
+:attr:`jumplab.Animation.grf` records (:class:`jumplab.dynamics.adult_sim.Phase`): the
+ground's impulse over the step centred on the frame, per second. So ``error`` compares
+MuJoCo's root force with ``grf`` frame by frame, push, flight and landing alike.
 """
 
 from __future__ import annotations
@@ -62,15 +65,6 @@ def jump_breaks(stage) -> list[int]:
     return sorted(int(i) for i in np.concatenate([up[up > 0], down]))
 
 
-def _held_mean(grf, breaks) -> np.ndarray:
-    """Each frame's force averaged with the previous frame's inside a stretch (F, 3) N."""
-    out = np.array(grf, dtype=float)
-    inner = np.ones(len(out), dtype=bool)
-    inner[[0, *breaks]] = False
-    out[inner] = 0.5 * (out[inner] + np.roll(out, 1, axis=0)[inner])
-    return out
-
-
 def _impulses(ids, grf, breaks, stage, g) -> np.ndarray:
     """Impulse (K, 3) N s of each touch-down, from MuJoCo's CoM velocities either side."""
     mass = ids["body_weight"] / float(np.linalg.norm(g))
@@ -104,8 +98,7 @@ def check_jump(character, animation, gravity=GRAVITY, inertia="auto") -> dict:
     dict
         :func:`jumplab.mjcf.inverse_dynamics`'s arrays, and: ``breaks``; ``stance``
         (F,) bool; ``error`` (F,) ``|root_force - grf|`` in body weights;
-        ``held_error`` (F,) the same against the mean of a frame's ``grf`` and the
-        previous one's; ``vertical`` (F,) MuJoCo's vertical root force, body weights;
+        ``vertical`` (F,) MuJoCo's vertical root force, body weights;
         ``friction`` (F,) ``|horizontal| / vertical`` (NaN in flight or below the
         model's own floor, :data:`jumplab.dynamics.push.CONTACT_FLOOR` body weights); ``spin_error`` (F,) ``|L_mujoco - L|`` kg m^2/s;
         ``impulse`` (K, 3) N s per touch-down.
@@ -129,7 +122,6 @@ def check_jump(character, animation, gravity=GRAVITY, inertia="auto") -> dict:
         breaks=breaks,
         stance=stance,
         error=np.linalg.norm(ids["root_force"] - grf, axis=-1) / bw,
-        held_error=np.linalg.norm(ids["root_force"] - _held_mean(grf, breaks), axis=-1) / bw,
         vertical=vertical,
         friction=np.where(judged, horizontal / np.where(judged, vertical, 1.0), np.nan),
         spin_error=np.linalg.norm(spin, axis=-1),

@@ -133,72 +133,73 @@ def test_in_flight_the_adult_needs_no_root_force(dense, checked):
 
 
 @pytest.mark.slow
-def test_the_push_needs_the_models_own_ground_force(dense, checked):
+def test_the_push_needs_the_models_own_ground_force_in_every_frame(dense, checked):
     an = dense.animation
     push = np.flatnonzero(an.stage != "air")[: np.argmax(an.stage == "air")]
     err = checked["error"][push]
-    # one frame only beyond 2 %: the take-off instant, whose recorded force still pulls
-    # the toes back (F_z) while F_y is zero, outside the model's own friction cone (not
-    # judged below CONTACT_FLOOR); MuJoCo there sees the flight's zero force
-    takeoff = push[-1]
-    assert np.flatnonzero(err > 0.02).tolist() == [len(push) - 1]
-    assert err[:-1].max() < 0.012  # measured 0.95 % of body weight
-    grf = an.grf[takeoff] / checked["body_weight"]
-    assert abs(grf[1]) < 1e-3 and 0.02 < abs(grf[2]) < 0.06
-    assert err[-1] == pytest.approx(np.linalg.norm(grf), abs=3e-3)
-    # the recorded force is the force at each instant: the held mean fits worse here
-    assert checked["held_error"][push[1:-1]].max() > 2 * err[:-1].max()
+    assert err.max() < 0.02  # measured 1.67 % of body weight, the frame before take-off
+    assert np.median(err) < 0.005
+    # the take-off instant: the toes slid on the friction cone's edge as the push
+    # unloaded, so both components of the recorded force reach zero together
+    grf = an.grf[push[-1]] / checked["body_weight"]
+    assert np.abs(grf).max() < 1e-3
+    assert err[-1] < 0.005  # MuJoCo sees the flight's zero force there
 
 
 @pytest.mark.slow
-def test_the_landing_matches_its_held_torques(dense, checked):
+def test_the_push_never_asks_the_ground_for_more_than_its_friction(dense, checked):
+    # at any force level, not only above CONTACT_FLOOR: |F_z| <= mu F_y in every frame
+    an = dense.animation
+    stance = an.stage != "air"
+    fy, fz = an.grf[stance, 1], an.grf[stance, 2]
+    bw = checked["body_weight"]
+    assert fy.min() > -2e-4 * bw  # the ground pushes (the take-off instant's secant: -0.07 N)
+    assert np.all(np.abs(fz) <= 0.8 * np.abs(fy) * (1 + 1e-9))
+    # the last frames before take-off are on the cone's edge: the toes slid there
+    last = np.flatnonzero(an.stage == "thrust")[-3:]
+    edge = np.abs(np.abs(an.grf[last, 2]) - 0.8 * np.abs(an.grf[last, 1]))
+    assert edge.max() < 1e-6 * bw
+
+
+@pytest.mark.slow
+def test_the_landing_needs_the_models_own_ground_force_in_every_frame(dense, checked):
     an = dense.animation
     land = np.flatnonzero(an.stage == "landing")
-    raw, held = checked["error"][land], checked["held_error"][land]
-    # the landing holds its torques over each 1 ms step: the frames see the mean of a
-    # step's force and the one before it (module docstring of jumplab.mjcf_adult)
-    assert held.max() < 0.02  # measured 1.65 %
-    assert raw.max() < 0.05  # measured 4.5 %, 10-22 ms after touch-down
-    late = an.times[land] - an.times[land[0]] > 0.03
-    assert raw[late].max() < 0.02
+    assert checked["error"][land].max() < 0.02  # measured 1.09 %, before 4.5 %
 
 
 @pytest.mark.slow
-def test_the_landings_gap_is_its_held_torques_exactly(ch, dense, checked):
-    # why the recorded landing force differs: rerun the chosen landing, and for each 1 ms
-    # step take the force at its end with the torque held from its start; the frames'
-    # centred differences see the mean of that and the next step's starting force
+def test_the_landings_frames_record_the_mean_of_the_held_steps_ends(ch, dense, checked):
+    # the landing holds each step's torques from its start to its end; a frame's grf is
+    # the mean of the force at the end of the step before and at the start of its own
     chain = adult_sim.chain_of(ch)
     effort = dense.diagnostics["plan"]["effort"]
     _, flight = adult_sim.takeoff_and_flight(chain, adult_sim.STORED["arms"], effort)
     td = flight.info["touchdown"]
     frames = adult_landing.land(chain, td["g"], td["gd"], td["offset_rate"], adult_sim.STEP)
-    frames = frames["frames"][1:]  # as adult_sim.landing: the first is the touch-down instant
-    start = np.array([f["force"] for f in frames])
-    flat = np.zeros(1, dtype=bool)
-    end = np.array(
-        [
-            chain.ground(
-                chain.forward(b["g"][None], b["gd"][None], np.zeros(1), a["tau"][None], flat),
-                b["gd"][None],
-            )["force"][0]
-            for a, b in zip(frames[:-1], frames[1:])
-        ]
-    )
+    frames = frames["frames"]
+    start = np.array([f["force"] for f in frames[1:]])
+    end = np.array([f["force_end"] for f in frames[:-1]])  # each step's end, held torques
     land = np.flatnonzero(dense.animation.stage == "landing")
-    assert len(land) == len(frames)
-    mujoco_yz = checked["root_force"][land[1:], 1:]
+    assert len(land) == len(start)
+    np.testing.assert_allclose(dense.animation.grf[land, 1:], 0.5 * (start + end), atol=1e-9)
     bw = checked["body_weight"]
-    gap = np.linalg.norm(mujoco_yz - 0.5 * (end + start[1:]), axis=1) / bw
-    assert gap[:-1].max() < 0.002  # measured 0.05 % of body weight
-    jump = np.linalg.norm(start[1:] - end, axis=1) / bw
+    jump = np.linalg.norm(start - end, axis=1) / bw
     assert jump.max() > 0.05  # the held torques' force jumps (0.09 body weights)
+    # MuJoCo against the step's start alone: what the record was before (4.5 %)
+    start_only = np.linalg.norm(checked["root_force"][land, 1:] - start, axis=1) / bw
+    assert start_only.max() > 2 * checked["error"][land].max()
+    # both ends of every held step push up inside the friction cone
+    both = np.vstack([start, end])
+    assert both[:, 0].min() > 0 and np.all(np.abs(both[:, 1]) <= 0.8 * both[:, 0])
 
 
 @pytest.mark.slow
 def test_mujocos_ground_pushes_inside_the_friction_cone(dense, checked):
     stance = checked["stance"]
-    assert checked["vertical"][stance].min() > -1e-3  # measured +0.2 % of body weight
+    # measured -1.6 % of body weight: the frame before the take-off instant, whose
+    # one-sided stencil ends the push's stretch (its error, 1.67 %, is in the check)
+    assert checked["vertical"][stance].min() > -0.02
     friction = checked["friction"][stance]
     judged = np.isfinite(friction)
     assert judged.sum() > 0.9 * stance.sum()
