@@ -164,6 +164,22 @@ def _passive(f):
     return 2.0 * energy, -2.0 * moment * _PASSIVE_SIGN
 
 
+def _solve(m, f, s_acc, toe):
+    """``g''`` (N, 5) of ``m g'' = f + held`` with the shoulder's acceleration ``s_acc``
+    prescribed and ``phi`` held (flat) or free (``toe``); and ``held`` (N, 5)."""
+    acc = np.zeros_like(f)
+    acc[:, SHOULDER] = s_acc
+    toe = np.asarray(toe, dtype=bool)
+    for mode, free in ((False, [1, 2, 3]), (True, [0, 1, 2, 3])):
+        sel = toe == mode
+        if not sel.any():
+            continue
+        mf = m[sel][:, free][:, :, free]
+        rhs = f[sel][:, free] - m[sel][:, free, SHOULDER] * acc[sel, SHOULDER, None]
+        acc[np.ix_(sel, free)] = np.linalg.solve(mf, rhs[..., None])[..., 0]
+    return acc, np.einsum("nik,nk->ni", m, acc) - f
+
+
 class AdultChain:
     """The adult with both feet planted, as a chain from the toes (module docstring).
 
@@ -334,57 +350,55 @@ class AdultChain:
         Returns the :meth:`dynamics` dict with ``acc`` (N, 5), ``held`` (N, 5): the
         generalized forces the prescribed rows need (``held[:, 0]`` the ground's moment
         about the toe line while flat, ``held[:, 4]`` the shoulder torque, N m), ``Q`` (N,
-        5) the muscles', ``slide_acc`` (N,) the toes' forward acceleration, m/s^2, and
-        ``slide_fy`` (N,) the vertical ground force where they slide, N.
+        5) the muscles', ``slide_acc`` (N,) the toes' forward acceleration, m/s^2,
+        ``slide_fy`` (N,) the vertical ground force where they slide, N, and
+        ``slide_kappa`` (N,) the friction applied (0 where that force would pull).
         """
         d = self.dynamics(g, gd)
         q = -np.asarray(torques, dtype=float) @ FLEX_ROWS
         f = d["f"] + q
-        m = d["M"]
         kappa = np.zeros(len(f)) if slide is None else np.asarray(slide, dtype=float)
         sliding = kappa != 0
-        if sliding.any():
-            m, f, lin = self._slide(d, m, f, kappa)
-        acc = np.zeros_like(f)
-        acc[:, SHOULDER] = s_acc
-        toe = np.asarray(toe, dtype=bool)
-        for mode, free in ((False, [1, 2, 3]), (True, [0, 1, 2, 3])):
-            sel = toe == mode
-            if not sel.any():
-                continue
-            mf = m[sel][:, free][:, :, free]
-            rhs = f[sel][:, free] - m[sel][:, free, SHOULDER] * acc[sel, SHOULDER, None]
-            acc[np.ix_(sel, free)] = np.linalg.solve(mf, rhs[..., None])[..., 0]
-        d["acc"], d["Q"] = acc, q
-        d["held"] = np.einsum("nik,nk->ni", m, acc) - f
-        d["slide_acc"] = d["slide_fy"] = np.zeros(len(f))
-        if sliding.any():
-            b, cy, bz, wy = lin
+        d["Q"], d["slide_acc"], d["slide_fy"] = q, np.zeros(len(f)), np.zeros(len(f))
+        d["slide_kappa"] = kappa
+        if not sliding.any():
+            d["acc"], d["held"] = _solve(d["M"], f, s_acc, toe)
+            return d
+        for _ in range(2):
+            m, fs, (b, cy, bz, wy) = self._slide(d, f, kappa, sliding)
+            acc, held = _solve(m, fs, s_acc, toe)
             fy = np.einsum("nk,nk->n", cy, acc) + wy
-            z = (-kappa * fy - np.einsum("nk,nk->n", b, acc) - bz) / self.mass
-            d["slide_acc"] = np.where(sliding, z, 0.0)
-            d["slide_fy"] = np.where(sliding, fy, 0.0)
+            # no friction where the ground would pull (inside a push's last split step)
+            pull = sliding & (fy < 0) & (kappa != 0)
+            if not pull.any():
+                break
+            kappa = np.where(pull, 0.0, kappa)
+        z = (-kappa * fy - np.einsum("nk,nk->n", b, acc) - bz) / self.mass
+        d["acc"], d["held"] = acc, held
+        d["slide_acc"], d["slide_fy"] = np.where(sliding, z, 0.0), np.where(sliding, fy, 0.0)
+        d["slide_kappa"] = kappa
         return d
 
-    def _slide(self, d, m, f, kappa):
+    def _slide(self, d, f, kappa, sliding):
         """The toes sliding forward under Coulomb friction: the chain's equations with the
         toes' forward position ``z`` eliminated (returns the mass matrix, the forces and the
-        terms of ``z''``; rows with ``kappa = 0`` unchanged).
+        terms of ``z''``; rows not ``sliding`` unchanged).
 
         With ``x_j = toe + (0, z) + ...`` the rows of ``g`` gain ``b z''`` (``b = sum_j m_j
         dz_j/dg``, the velocity-product cross terms cancel: ``b`` is the gradient of ``m
         c_z``), the ``z`` row is ``m z'' + b . g'' + B_z = F_z`` (``B`` the points'
         velocity-product forces), and the ground gives ``F_z = -kappa F_y`` with ``F_y =
         c_y . g'' + B_y - m g_y``: the ground's horizontal force on the cone's edge, never
-        more (the rest of what holding the toes would need is not applied)."""
+        more (the rest of what holding the toes would need is not applied); ``kappa = 0``
+        where the ground pulls: sliding without friction."""
         jac = self.jacobian(d["jac"])  # (N, U, 2, 5)
         pm = self.point_masses
         cy, b = np.einsum("j,njai->nai", pm, jac).transpose(1, 0, 2)
         bias = np.einsum("j,nja->na", pm, d["bias"])
         wy = bias[:, 0] - self.mass * self.gravity[1]
-        on = (kappa != 0)[:, None] / self.mass
+        on = sliding[:, None] / self.mass
         k = kappa[:, None, None]
-        m = m - (on[..., None] * b[:, :, None]) * (b[:, None, :] + k * cy[:, None, :])
+        m = d["M"] - (on[..., None] * b[:, :, None]) * (b[:, None, :] + k * cy[:, None, :])
         f = f + on * b * (bias[:, 1] + kappa * wy)[:, None]
         return m, f, (b, cy, bias[:, 1], wy)
 

@@ -102,7 +102,7 @@ def _rk4(chain, controls, t, g, gd, ce, toe, h, slide):
     rk = (1, 2, 2, 1)
     travel = h / 6 * sum(c * v for c, v in zip(rk, zv))
     # the ground's horizontal force -kappa F_y at the toes moving at z': power -kappa F_y z'
-    fric = h / 6 * sum(c * kappa * d["slide_fy"] * v for c, d, v in zip(rk, ds, zv))
+    fric = h / 6 * sum(c * d["slide_kappa"] * d["slide_fy"] * v for c, d, v in zip(rk, ds, zv))
     return (
         g_new,
         gd_new,
