@@ -181,9 +181,16 @@ def test_flight_from_the_push_keeps_momentum_and_lands_feet_first(chain, pushed)
     c0, v0, l0, ke0 = adult_flight.com_state(chain, g0, gd0)
     # the chain's angular momentum about its CoM is the push's own figure at take-off
     assert l0 == pytest.approx(pushed.angular_momentum[0, 0], rel=1e-9)
-    assert v0 == pytest.approx(pushed.com_velocity[0, 1:], abs=1e-9)
-    frames, status, _ = adult_flight.fly(chain, g0, gd0, knee=0.7, hip=0.26)
-    assert frames[0]["kinetic"] == pytest.approx(ke0)
+    # the toes slid as the push unloaded: the chain moves with them
+    toe = (pushed.toe_offset[0], pushed.toe_rate[0])
+    assert 0 < toe[0] < 1e-3 and 0 < toe[1] < 0.2  # m, m/s
+    assert v0 + [0.0, toe[1]] == pytest.approx(pushed.com_velocity[0, 1:], abs=1e-9)
+    frames, status, _ = adult_flight.fly(chain, g0, gd0, knee=0.7, hip=0.26, toe=toe)
+    assert frames[0]["vcom"] == pytest.approx(pushed.com_velocity[0, 1:], abs=1e-9)
+    assert frames[0]["offset"] == pytest.approx([0.0, toe[0]], abs=1e-12)
+    v1 = pushed.com_velocity[0, 1:]  # the whole chain moving with its toes adds m (v1^2 - v0^2) / 2
+    ke1 = ke0 + 0.5 * chain.mass * (v1 @ v1 - v0 @ v0)
+    assert frames[0]["kinetic"] == pytest.approx(ke1)
     # L by finite differences of the recorded points (not the rate formula itself)
     lx = np.array([f["L"] for f in frames])
     assert np.ptp(lx) < 1e-9 * abs(l0) + 1e-9

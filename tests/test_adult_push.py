@@ -232,9 +232,12 @@ def test_measurements_and_views(chain, swing):
 def test_plan_push_hits_a_distance_or_says_why(chain):
     from jumplab.dynamics.adult_jump import plan_push
 
-    effort, row, status = plan_push(chain, WITH_ARMS, 0.35)
-    assert status == "planned" and 0 < effort < 1
-    assert abs(row["com_distance"] - 0.35) <= 0.01
+    # 0.435 m: between the grid's efforts 0.95 and 1 (below 0.84 this old push's toes
+    # slide as it unloads, the ground's force on the cone's edge jams the sliding feet,
+    # and the held toes then slip: no take-off to plan on)
+    effort, row, status = plan_push(chain, WITH_ARMS, 0.435)
+    assert status == "planned" and 0.9 < effort < 1
+    assert abs(row["com_distance"] - 0.435) <= 0.01
     effort, row, status = plan_push(chain, WITH_ARMS, 1.0)
     assert np.isnan(effort) and status.startswith("infeasible") and "at most" in status
     assert row["com_distance"] < 1.0
@@ -415,3 +418,28 @@ def test_the_stored_longest_pushes_reproduce_what_they_measured(chain):
     arms = adult_sim.STORED_ESTIMATE_RESULT["arms"]["jump_distance"]
     assert arms > 1.2 * adult_sim.STORED_ESTIMATE_RESULT["held"]["jump_distance"]
     assert res.angular_momentum[0, 0] > 0  # it leaves turning forward
+
+
+def test_sliding_toes_get_the_cones_edge_and_keep_lagranges_equations(chain):
+    # AdultChain.forward(slide=kappa): the toes free to slide forward, the ground's
+    # horizontal force -kappa F_y; the chain's rows with the toes' translation z'' added
+    # (M g'' + b z'' = f + Q) hold exactly, and held toes (kappa = 0) are unchanged
+    rng = np.random.default_rng(0)
+    g = np.array([0.3, 0.2, -0.1, 0.2, 1.0]) + 0.1 * rng.normal(size=(4, 5))
+    gd, tq = rng.normal(size=(4, 5)), 100 * rng.normal(size=(4, 3))
+    kappa, toe = np.array([0.8, -0.8, 0.0, 0.8]), np.array([True, True, False, False])
+    s_acc = rng.normal(size=4)
+    d = chain.forward(g, gd, s_acc, tq, toe, kappa)
+    fy, fz = chain.ground(d, gd, np.zeros(4))["force"].T
+    pushes = fy > 0
+    assert pushes[[1, 3]].all()
+    np.testing.assert_allclose(fz[pushes & (kappa != 0)], -(kappa * fy)[pushes & (kappa != 0)])
+    # where the ground would pull, no friction: the toes slide freely (F_z = 0)
+    assert np.allclose(fz[~pushes & (kappa != 0)], 0.0, atol=1e-9)
+    held = chain.forward(g, gd, s_acc, tq, toe)
+    np.testing.assert_array_equal(d["acc"][2], held["acc"][2])
+    dyn = chain.dynamics(g, gd)
+    b = np.einsum("j,nji->ni", chain.point_masses, chain.jacobian(dyn["jac"])[:, :, 1, :])
+    rows = np.einsum("nik,nk->ni", dyn["M"], d["acc"]) + b * d["slide_acc"][:, None]
+    rows = rows - dyn["f"] + tq @ FLEX_ROWS - d["held"]
+    assert np.abs(rows).max() < 1e-9
