@@ -203,7 +203,7 @@ def test_mujocos_ground_pushes_inside_the_friction_cone(dense, checked):
     friction = checked["friction"][stance]
     judged = np.isfinite(friction)
     assert judged.sum() > 0.9 * stance.sum()
-    assert friction[judged].max() < 0.8  # the model's mu; measured 0.60
+    assert friction[judged].max() < 0.8  # the model's mu; measured 0.48
     assert np.all(checked["vertical"][stance & ~np.isfinite(checked["friction"])] < CONTACT_FLOOR)
 
 

@@ -78,8 +78,8 @@ STORED_ESTIMATE = {
 #: :func:`~.adult_jump.metrics` of :data:`STORED_ESTIMATE` at 0.5 ms: take-off speed m/s,
 #: angle deg, toes-to-heels estimate m.
 STORED_ESTIMATE_RESULT = {
-    "arms": {"takeoff_speed": 2.275867, "takeoff_angle": 51.012917, "jump_distance": 1.4766},
-    "held": {"takeoff_speed": 1.891389, "takeoff_angle": 50.961786, "jump_distance": 1.172593},
+    "arms": {"takeoff_speed": 2.275844, "takeoff_angle": 51.011445, "jump_distance": 1.476609},
+    "held": {"takeoff_speed": 1.891488, "takeoff_angle": 50.965571, "jump_distance": 1.172574},
 }
 #: The chain's constant spine and elbow flexion (rad) the stored pushes were searched with.
 CHAIN = {"spine": 0.3, "elbow": 0.2}

@@ -362,19 +362,25 @@ for name, c in checks.items():
         * np.linalg.norm(c["root_force"][st == "air"], axis=1).max()
         / c["body_weight"],
         "landing": err[st == "landing"].max(),
-        "landing, against the held-torque mean": 100 * c["held_error"][st == "landing"].max(),
     }
     rows[name] = worst
 table(pd.DataFrame(rows).round(2), summary="worst frame, % of body weight")
 
 # %% [markdown]
-# At the model's own step MuJoCo agrees with the model's ground force within 1 % of body
-# weight in the push, apart from the take-off instant, where the model's force still has
-# a horizontal part (5 %) with the vertical at zero (outside its friction cone, which the
-# push does not judge below 5 % of body weight), and needs no force in flight. In the
-# landing the controller holds its torques for each 1 ms step, so its force jumps a
-# little at every step: the frames see the mean of the two sides, and against that mean
-# MuJoCo agrees within 2 %. The angular momentum and the impact agree too:
+# At the model's own step MuJoCo agrees with the model's ground force within 2 % of body
+# weight in every frame, compared frame by frame: within 0.5 % in the windup, 1.7 % in
+# the thrust (the frame just before the take-off instant, where the stencils stop), no
+# force in flight, 1.1 % in the landing. Two things in the model make that a straight
+# comparison. As the push unloads, the toes would need more horizontal force than the
+# friction cone gives (mu = 0.8) at a vertical force below 5 % of body weight: from
+# there they slide, the ground's horizontal force on the cone's edge (0.05 mm in the last
+# 2 ms), so at the take-off instant both components of the force reach zero together.
+# And where the model's force jumps at a frame (the landing holds its torques for each
+# 1 ms step, so its force jumps by up to 0.09 body weights from the end of one step to
+# the start of the next), `Animation.grf` records the mean of the force just before and
+# just after the frame: the ground's impulse over the step centred on the frame, per
+# second, which is what a centred difference sees. The angular momentum and the impact
+# agree too:
 
 # %%
 fine = checks["1 ms"]
