@@ -15,12 +15,14 @@ dynamics and sets what MuJoCo needs beside what our model says it had:
 
 **Where the stencils stop** (:func:`jump_breaks`). The touch-down is a plastic impact:
 the velocity jumps between the flight's last frame and the landing's first, so no
-finite-difference stencil may reach across it. The take-off is where the ground force
-reaches zero; the take-off instant is the push's last frame, a fraction of a step after
-the one before it, and the flight's frames follow it on a uniform grid, so that instant
-starts the flight's stretch. Its force is zero in both components: as the push unloads
-the toes slide with the ground's horizontal force on the friction cone's edge
-(:mod:`jumplab.dynamics.adult_push`), so it vanishes with the vertical force.
+finite-difference stencil may reach across it. The take-off is no break: the take-off
+instant (the push's last frame, a fraction of a step after the one before it) is where
+the ground force reaches zero in both components (as the push unloads the toes slide
+with the ground's horizontal force on the friction cone's edge,
+:mod:`jumplab.dynamics.adult_push`, so it vanishes with the vertical force), so the
+velocity and the acceleration go on smoothly into the flight and a centred stencil may
+span it (a stencil stopped there would be one-sided at the frame before it, where the
+force bends as the toes start to slide: 2.1 % of body weight off instead of 0.7 %).
 
 **A straight per-frame comparison.** Where the model's ground force jumps at a frame
 (the landing holds its extension torques for each 1 ms step,
@@ -55,14 +57,10 @@ def jump_breaks(stage) -> list[int]:
     Returns
     -------
     list of int
-        The take-off instant (the last frame before ``"air"``) and the first frame after
-        each flight (the landing's, after the impact).
+        The first frame after each flight (the landing's, after the impact).
     """
-    s = np.asarray(stage)
-    air = s == "air"
-    up = np.flatnonzero(air[1:] & ~air[:-1])  # the frame before the first air frame
-    down = np.flatnonzero(~air[1:] & air[:-1]) + 1
-    return sorted(int(i) for i in np.concatenate([up[up > 0], down]))
+    air = np.asarray(stage) == "air"
+    return [int(i) for i in np.flatnonzero(~air[1:] & air[:-1]) + 1]
 
 
 def _impulses(ids, grf, breaks, stage, g) -> np.ndarray:
@@ -70,8 +68,6 @@ def _impulses(ids, grf, breaks, stage, g) -> np.ndarray:
     mass = ids["body_weight"] / float(np.linalg.norm(g))
     out = []
     for b in breaks:
-        if stage[b - 1] != "air":
-            continue  # the take-off: no impulse
         h = ids["times"][b] - ids["times"][b - 1]
         dp = mass * (ids["com_velocity"][b] - ids["com_velocity"][b - 1])
         out.append(dp - h * (grf[b] + mass * g))  # less the landing's first step

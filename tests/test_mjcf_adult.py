@@ -115,10 +115,13 @@ def test_breaks_keep_a_velocity_jump_out_of_the_stencils():
         finite_differences(t, x, breaks=[2])
 
 
-def test_jump_breaks_are_the_take_off_instant_and_the_first_landing_frame():
+def test_jump_breaks_are_the_first_landing_frames():
+    # the take-off is no break: its force reaches zero in both components (the toes slide
+    # on the friction cone's edge), so the motion goes on smoothly into the flight
     stage = np.array(["windup"] * 4 + ["thrust"] * 4 + ["air"] * 5 + ["landing"] * 4)
-    assert mjcf_adult.jump_breaks(stage) == [7, 13]
+    assert mjcf_adult.jump_breaks(stage) == [13]
     assert mjcf_adult.jump_breaks(stage[:8]) == []
+    assert mjcf_adult.jump_breaks(np.concatenate([stage, stage[4:]])) == [13, 26]
 
 
 # ------------------------------------------------------ the jump through MuJoCo
@@ -137,13 +140,13 @@ def test_the_push_needs_the_models_own_ground_force_in_every_frame(dense, checke
     an = dense.animation
     push = np.flatnonzero(an.stage != "air")[: np.argmax(an.stage == "air")]
     err = checked["error"][push]
-    assert err.max() < 0.02  # measured 1.67 % of body weight, the frame before take-off
+    assert err.max() < 0.012  # measured 0.95 % of body weight
     assert np.median(err) < 0.005
     # the take-off instant: the toes slid on the friction cone's edge as the push
     # unloaded, so both components of the recorded force reach zero together
     grf = an.grf[push[-1]] / checked["body_weight"]
     assert np.abs(grf).max() < 1e-3
-    assert err[-1] < 0.005  # MuJoCo sees the flight's zero force there
+    assert err[-1] < 0.01  # measured 0.57 %: a centred stencil spans the take-off
 
 
 @pytest.mark.slow
@@ -156,7 +159,7 @@ def test_the_push_never_asks_the_ground_for_more_than_its_friction(dense, checke
     assert fy.min() > -2e-4 * bw  # the ground pushes (the take-off instant's secant: -0.07 N)
     assert np.all(np.abs(fz) <= 0.8 * np.abs(fy) * (1 + 1e-9))
     # the last frames before take-off are on the cone's edge: the toes slid there
-    last = np.flatnonzero(an.stage == "thrust")[-3:]
+    last = np.flatnonzero(an.stage == "thrust")[-2:]
     edge = np.abs(np.abs(an.grf[last, 2]) - 0.8 * np.abs(an.grf[last, 1]))
     assert edge.max() < 1e-6 * bw
 
@@ -197,9 +200,9 @@ def test_the_landings_frames_record_the_mean_of_the_held_steps_ends(ch, dense, c
 @pytest.mark.slow
 def test_mujocos_ground_pushes_inside_the_friction_cone(dense, checked):
     stance = checked["stance"]
-    # measured -1.6 % of body weight: the frame before the take-off instant, whose
-    # one-sided stencil ends the push's stretch (its error, 1.67 %, is in the check)
-    assert checked["vertical"][stance].min() > -0.02
+    # measured -0.57 % of body weight at the take-off instant, where the force bends to
+    # zero inside the centred stencil (its error, 0.57 %, is in the check)
+    assert checked["vertical"][stance].min() > -0.01
     friction = checked["friction"][stance]
     judged = np.isfinite(friction)
     assert judged.sum() > 0.9 * stance.sum()
