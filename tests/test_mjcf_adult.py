@@ -219,7 +219,7 @@ def test_the_touch_down_impulse_and_the_spin_are_mujocos_too(ch, dense, checked)
     # the angular momentum about the CoM: MuJoCo's rigid segments carry de Leva's inertia
     peak = np.abs(an.angular_momentum[:, 0]).max()
     assert peak > 10
-    assert checked["spin_error"].max() < 0.005 * peak  # measured 0.13 %
+    assert checked["spin_error"].max() < 0.005 * peak  # measured 0.28 %
     points = mjcf.inverse_dynamics(ch, an, G, checked["breaks"], inertia="points")
     miss = np.abs(points["angular_momentum"][:, 0] - an.angular_momentum[:, 0]).max()
     assert miss > 0.1 * peak  # point masses alone miss the segments' own spin (17 %)
