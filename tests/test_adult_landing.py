@@ -125,7 +125,9 @@ def test_one_point_three_metres_says_why_not_with_numbers(ch):
     plan = res.diagnostics["plan"]
     assert plan["reach"] > 1.3 and 1.2 < plan["distance"] < 1.29
     assert "Landed and stood" in res.reason and "cm from the target" in res.reason
-    assert "tries: effort" in res.reason and ", failed" in res.reason
+    # the tries that do not stand fall (after the toes slide at take-off, the 1.300 m try
+    # falls back; before it ended "failed")
+    assert "tries: effort" in res.reason and ", fell" in res.reason
     assert "15 deg: 1.196 m" in res.reason and "far push 80 deg: 1.317 m" in res.reason
 
 
