@@ -168,7 +168,9 @@ def test_the_push_never_asks_the_ground_for_more_than_its_friction(dense, checke
 def test_the_landing_needs_the_models_own_ground_force_in_every_frame(dense, checked):
     an = dense.animation
     land = np.flatnonzero(an.stage == "landing")
-    assert checked["error"][land].max() < 0.02  # measured 1.29 % (1.09 % before the landing had flexors), before 4.5 %
+    assert (
+        checked["error"][land].max() < 0.02
+    )  # measured 1.29 % (1.09 % before the landing had flexors), before 4.5 %
 
 
 @pytest.mark.slow
